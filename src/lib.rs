@@ -1,0 +1,26 @@
+//! yawlab: the two-degree-of-freedom ("bicycle") model of a road vehicle's lateral dynamics, after
+//! J. Kiefer's 1996 thesis, as a library, a command line and an interactive visualiser.
+//!
+//! Who owns what:
+//! - [`model`] owns the vehicle: [`model::VehicleParams`] (SI units, validated) and the linear and
+//!   non-linear equations of motion.
+//! - [`tire`] owns tire lateral force: the [`tire::TireModel`] trait, the linear tire, Radt's
+//!   non-dimensionalised tire with a Magic Formula curve, and the Magic Formula curve fit.
+//! - [`analysis`] owns everything computed from the linear model without time stepping: transfer
+//!   functions, frequency response, steady-state gains, handling figures, poles and zeros.
+//! - [`sim`] owns time: inputs, integrators, and the [`sim::Simulation`] that steps a model.
+//!   `sim::thread` (native only) owns the one live simulation of the visualiser.
+//! - `render` and `ui` (feature `gui`) only show what the four above compute.
+//!
+//! The core (model, tire, analysis, sim) uses no GPU, UI, thread, file or clock, so it builds for
+//! the browser and is tested without a display.
+
+pub mod analysis;
+pub mod model;
+pub mod sim;
+pub mod tire;
+
+#[cfg(feature = "gui")]
+pub mod render;
+#[cfg(feature = "gui")]
+pub mod ui;
