@@ -1,4 +1,5 @@
 //! Criterion benchmarks of what users wait for (filled in with the core).
+#![allow(missing_docs)]
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn placeholder(c: &mut Criterion) {

@@ -1,1 +1,135 @@
-//! placeholder
+//! The vehicle: its parameters ([`VehicleParams`], presets, validation, TOML) and its two equations of
+//! motion, linear ([`LinearModel`], section 4.5) and non-linear ([`NonlinearModel`], section 4.6).
+//!
+//! Both models take the lateral velocity v and yaw rate r as state (as the thesis' simulations do) and the
+//! [`Inputs`] steer angle, aerodynamic side force and road side slope, and return the state derivatives with
+//! the slip angles and tire forces behind them. Time stepping belongs to `sim`; transfer functions and
+//! handling figures to `analysis`.
+
+mod linear;
+mod nonlinear;
+mod params;
+
+pub use linear::LinearModel;
+pub use nonlinear::NonlinearModel;
+pub use params::{
+    GRAVITY_MPS2, MIN_SPEED_MPS, PRESETS, ParamError, PresetError, VehicleFileError, VehicleParams, kmh_to_mps,
+    mps_to_kmh, preset, preset_names,
+};
+
+/// The inputs acting on the car at one instant. SAE signs: positive steer turns right, a positive
+/// aerodynamic force pushes right, a positive side slope falls away to the right.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Road-wheel steer angle δ, rad.
+    pub steer_rad: f64,
+    /// Aerodynamic side force Fya, N, acting at `aero_point_from_front_m`.
+    pub aero_force_n: f64,
+    /// Road side slope θ, rad.
+    pub slope_rad: f64,
+}
+
+/// What a model computes from the state (v, r) and the inputs at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Evaluation {
+    /// dv/dt, m/s².
+    pub v_dot_mps2: f64,
+    /// dr/dt, rad/s².
+    pub r_dot_radps2: f64,
+    /// Front tire slip angle αf, rad.
+    pub alpha_f_rad: f64,
+    /// Rear tire slip angle αr, rad.
+    pub alpha_r_rad: f64,
+    /// Lateral force of the front axle (both tires), N, in wheel axes.
+    pub fy_front_axle_n: f64,
+    /// Lateral force of the rear axle (both tires), N.
+    pub fy_rear_axle_n: f64,
+    /// Vehicle sideslip angle β, rad (v/u in the linear model, atan(v/u) in the non-linear one).
+    pub beta_rad: f64,
+}
+
+/// The equations of motion of a 2-DOF lateral model.
+pub trait LateralModel {
+    /// Derivatives, slip angles and forces at lateral velocity `v_mps`, yaw rate `r_radps`.
+    fn evaluate(&self, v_mps: f64, r_radps: f64, inputs: &Inputs) -> Evaluation;
+    /// The constant forward speed u, m/s.
+    fn speed_mps(&self) -> f64;
+}
+
+impl<M: LateralModel + ?Sized> LateralModel for &M {
+    #[inline]
+    fn evaluate(&self, v_mps: f64, r_radps: f64, inputs: &Inputs) -> Evaluation {
+        (**self).evaluate(v_mps, r_radps, inputs)
+    }
+
+    fn speed_mps(&self) -> f64 {
+        (**self).speed_mps()
+    }
+}
+
+/// Which equations of motion to use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelKind {
+    /// Small angles, linear tires (section 4.5).
+    #[default]
+    Linear,
+    /// atan slip angles, cos δ, Radt / Magic Formula tires (section 4.6).
+    Nonlinear,
+}
+
+impl ModelKind {
+    /// A short lower-case name, as the command line spells it.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Linear => "linear",
+            Self::Nonlinear => "nonlinear",
+        }
+    }
+}
+
+/// Either model, chosen at run time (the simulation and the visualiser hold one of these).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Model {
+    /// The linear model.
+    Linear(LinearModel),
+    /// The non-linear model with the thesis' tires.
+    Nonlinear(NonlinearModel),
+}
+
+impl Model {
+    /// Builds the chosen model for a validated vehicle.
+    pub fn new(kind: ModelKind, params: &VehicleParams) -> Result<Self, ParamError> {
+        Ok(match kind {
+            ModelKind::Linear => Self::Linear(LinearModel::new(params)?),
+            ModelKind::Nonlinear => Self::Nonlinear(NonlinearModel::new(params)?),
+        })
+    }
+
+    /// Which model this is.
+    #[must_use]
+    pub fn kind(&self) -> ModelKind {
+        match self {
+            Self::Linear(_) => ModelKind::Linear,
+            Self::Nonlinear(_) => ModelKind::Nonlinear,
+        }
+    }
+}
+
+impl LateralModel for Model {
+    #[inline]
+    fn evaluate(&self, v_mps: f64, r_radps: f64, inputs: &Inputs) -> Evaluation {
+        match self {
+            Self::Linear(m) => m.evaluate(v_mps, r_radps, inputs),
+            Self::Nonlinear(m) => m.evaluate(v_mps, r_radps, inputs),
+        }
+    }
+
+    fn speed_mps(&self) -> f64 {
+        match self {
+            Self::Linear(m) => m.speed_mps(),
+            Self::Nonlinear(m) => m.speed_mps(),
+        }
+    }
+}

@@ -1,1 +1,32 @@
-//! placeholder
+//! Tire lateral force. Owns the [`TireModel`] trait the non-linear vehicle model calls, the linear tire,
+//! Radt's non-dimensionalised tire with a Magic Formula curve (the thesis' section 3.4 and appendix A.3),
+//! and the thesis' least-squares fit of the Magic Formula (appendix A.1–A.2).
+//!
+//! It does not own normal loads or slip angles: the vehicle model computes those and asks for a force.
+
+mod fit;
+mod radt;
+
+pub use fit::{FitError, MagicFit, THESIS_START, fit_magic_formula};
+pub use radt::{MagicFormula, RadtMagicParams, RadtMagicTire};
+
+/// A tire's lateral force as a function of its slip angle and normal load. Forces follow SAE J670e:
+/// for a positive slip angle a tire pushes to the left (negative y), so `lateral_force_n` has the sign
+/// opposite to `slip_rad` near zero slip.
+pub trait TireModel {
+    /// Lateral force of ONE tire, N, at slip angle `slip_rad` (rad) and normal load `normal_load_n` (N).
+    fn lateral_force_n(&self, slip_rad: f64, normal_load_n: f64) -> f64;
+}
+
+/// The linear tire: Fy = Cα·α, Cα < 0, independent of load (the thesis' linear model).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearTire {
+    /// Cornering stiffness of one tire, N/rad, negative.
+    pub cornering_stiffness_n_per_rad: f64,
+}
+
+impl TireModel for LinearTire {
+    fn lateral_force_n(&self, slip_rad: f64, _normal_load_n: f64) -> f64 {
+        self.cornering_stiffness_n_per_rad * slip_rad
+    }
+}

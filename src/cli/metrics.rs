@@ -1,0 +1,247 @@
+//! `yawlab metrics`: handling figures, and per speed ωn, ζ, poles, zeros and steady-state gains.
+//! `yawlab fit`: the thesis' Magic Formula curve fit.
+
+use anyhow::Context;
+use clap::Args;
+use serde_json::{Map, Value, json};
+use yawlab::analysis::{Complex, HandlingFigures, InputGains, LinearAnalysis, SpeedFigures, SteadyStateGains, Tf};
+use yawlab::model::{VehicleParams, mps_to_kmh};
+use yawlab::tire::{THESIS_START, fit_magic_formula};
+
+use super::VehicleArgs;
+use super::output::{cell, print_json, print_table};
+use super::vehicle::at_speed_kmh;
+
+/// Options of `metrics`.
+#[derive(Debug, Default, Args)]
+pub struct MetricsArgs {
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Speeds to report at, km/h (repeatable). Default: the thesis' 30, 49.84, 100 and 150.
+    #[arg(long = "speed", value_name = "KMH")]
+    speeds_kmh: Vec<f64>,
+    /// Print JSON instead of tables.
+    #[arg(long)]
+    json: bool,
+}
+
+const THESIS_SPEEDS_KMH: [f64; 4] = [30.0, 49.84, 100.0, 150.0];
+
+/// Runs `metrics`.
+pub fn run(args: &MetricsArgs) -> anyhow::Result<()> {
+    let params = args.vehicle.load()?;
+    let speeds = if args.speeds_kmh.is_empty() { THESIS_SPEEDS_KMH.to_vec() } else { args.speeds_kmh.clone() };
+    let handling = HandlingFigures::of(&params);
+    let per_speed = speeds
+        .iter()
+        .map(|&kmh| {
+            let analysis = LinearAnalysis::new(&at_speed_kmh(&params, kmh)?)?;
+            Ok((SpeedFigures::of(&analysis), SteadyStateGains::of(&analysis)))
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    if args.json {
+        print_json(&metrics_json(&params, &handling, &per_speed))
+    } else {
+        print_metrics(&handling, &per_speed);
+        Ok(())
+    }
+}
+
+fn kmh(mps: Option<f64>) -> Option<f64> {
+    mps.map(mps_to_kmh)
+}
+
+fn insert_some(map: &mut Map<String, Value>, key: &str, value: Option<f64>) {
+    if let Some(v) = value {
+        map.insert(key.to_owned(), json!(v));
+    }
+}
+
+fn complex_json(z: &[Complex]) -> Value {
+    z.iter().map(|z| json!({ "re_radps": z.re, "im_radps": z.im })).collect()
+}
+
+/// Steady-state gains with units in the keys: angles in degrees per unit input.
+fn gains_json(g: &InputGains, per: &str, input_scale: f64) -> Value {
+    let mut m = Map::new();
+    let deg = |x: Option<f64>| x.map(|x| x.to_degrees() * input_scale);
+    insert_some(&mut m, &format!("sideslip_deg_per_{per}"), deg(g.sideslip_rad));
+    insert_some(&mut m, &format!("yaw_rate_degps_per_{per}"), deg(g.yaw_rate_radps));
+    insert_some(&mut m, &format!("front_slip_deg_per_{per}"), deg(g.front_slip_rad));
+    insert_some(&mut m, &format!("rear_slip_deg_per_{per}"), deg(g.rear_slip_rad));
+    insert_some(&mut m, &format!("curvature_per_m_per_{per}"), g.curvature_per_m.map(|x| x * input_scale));
+    insert_some(&mut m, &format!("lateral_accel_g_per_{per}"), g.lateral_accel_g.map(|x| x * input_scale));
+    Value::Object(m)
+}
+
+fn metrics_json(params: &VehicleParams, h: &HandlingFigures, per_speed: &[(SpeedFigures, SteadyStateGains)]) -> Value {
+    let mut handling = Map::new();
+    handling.insert("understeer_gradient_deg_per_g".into(), json!(h.understeer_gradient_rad_per_g.to_degrees()));
+    handling.insert("understeer_gradient_rad_per_g".into(), json!(h.understeer_gradient_rad_per_g));
+    handling.insert("character".into(), json!(h.character.word()));
+    handling.insert("stability_factor_s2_per_m2".into(), json!(h.stability_factor_s2_per_m2));
+    handling.insert("neutral_steer_point_from_front_axle_m".into(), json!(h.neutral_steer_point_from_front_m));
+    handling.insert("static_margin".into(), json!(h.static_margin));
+    insert_some(&mut handling, "tangent_speed_kmh", kmh(h.tangent_speed_mps));
+    insert_some(&mut handling, "critical_speed_kmh", kmh(h.critical_speed_mps));
+    insert_some(&mut handling, "characteristic_speed_kmh", kmh(h.characteristic_speed_mps));
+    handling.insert("yaw_radius_of_gyration_m".into(), json!(h.yaw_radius_of_gyration_m));
+    handling.insert("geometry_to_inertia_ratio".into(), json!(h.geometry_to_inertia_ratio));
+    handling.insert("total_cornering_factor_n2_per_rad2_kg2".into(), json!(h.total_cornering_factor));
+    let speeds: Vec<Value> = per_speed
+        .iter()
+        .map(|(f, g)| {
+            let mut m = Map::new();
+            m.insert("speed_kmh".into(), json!(mps_to_kmh(f.speed_mps)));
+            m.insert("stable".into(), json!(f.stable));
+            insert_some(&mut m, "natural_frequency_hz", f.natural_frequency_radps.map(|w| w / std::f64::consts::TAU));
+            insert_some(&mut m, "natural_frequency_radps", f.natural_frequency_radps);
+            insert_some(&mut m, "damping_ratio", f.damping_ratio);
+            insert_some(&mut m, "damped_frequency_hz", f.damped_frequency_radps.map(|w| w / std::f64::consts::TAU));
+            m.insert("poles".into(), complex_json(&f.poles));
+            let zeros: Map<String, Value> =
+                f.zeros.iter().map(|(tf, z)| (tf.key().to_owned(), complex_json(z))).collect();
+            m.insert("zeros".into(), Value::Object(zeros));
+            m.insert(
+                "steady_state".into(),
+                json!({
+                    "steer": gains_json(&g.steer, "deg", 1f64.to_radians()),
+                    "aero": gains_json(&g.aero, "n", 1.0),
+                    "slope": gains_json(&g.slope, "deg", 1f64.to_radians()),
+                }),
+            );
+            Value::Object(m)
+        })
+        .collect();
+    json!({
+        "vehicle": {
+            "mass_kg": params.mass_kg,
+            "yaw_inertia_kg_m2": params.yaw_inertia_kg_m2,
+            "front_weight_fraction": params.front_weight_fraction,
+            "wheelbase_m": params.wheelbase_m,
+            "a_m": params.a_m(),
+            "b_m": params.b_m(),
+            "aero_point_from_front_m": params.aero_point_from_front_m,
+            "front_cornering_stiffness_n_per_deg_per_tire": params.front_cornering_stiffness_n_per_rad.to_radians(),
+            "rear_cornering_stiffness_n_per_deg_per_tire": params.rear_cornering_stiffness_n_per_rad.to_radians(),
+        },
+        "handling": handling,
+        "speeds": speeds,
+    })
+}
+
+fn print_metrics(h: &HandlingFigures, per_speed: &[(SpeedFigures, SteadyStateGains)]) {
+    println!("Handling figures (axle cornering stiffness, thesis appendix B)");
+    let rows = [
+        (
+            "understeer gradient",
+            format!("{:.4} deg/g ({})", h.understeer_gradient_rad_per_g.to_degrees(), h.character.word()),
+        ),
+        ("stability factor K", format!("{:.4e} s²/m²", h.stability_factor_s2_per_m2)),
+        ("neutral steer point", format!("{:.4} m behind the front axle", h.neutral_steer_point_from_front_m)),
+        ("static margin", format!("{:.4} (fraction of wheelbase)", h.static_margin)),
+        ("tangent speed", format!("{} km/h", cell(kmh(h.tangent_speed_mps), 2))),
+        ("critical speed", format!("{} km/h", cell(kmh(h.critical_speed_mps), 2))),
+        ("characteristic speed", format!("{} km/h", cell(kmh(h.characteristic_speed_mps), 2))),
+        ("yaw radius of gyration", format!("{:.4} m", h.yaw_radius_of_gyration_m)),
+        ("L² m / Izz", format!("{:.4}", h.geometry_to_inertia_ratio)),
+        ("Cf Cr / m²", format!("{:.4e} (N/rad)²/kg²", h.total_cornering_factor)),
+    ];
+    for (name, value) in rows {
+        println!("  {name:<24} {value}");
+    }
+    println!();
+    println!("Per speed: natural frequency, damping, poles; steady-state gains per degree of steer");
+    let table: Vec<Vec<String>> = per_speed
+        .iter()
+        .map(|(f, g)| {
+            let s = &g.steer;
+            // rad/rad and (rad/s)/rad read the same in degrees.
+            let deg = |x: Option<f64>| x;
+            let poles: Vec<String> = f.poles.iter().map(|p| format!("{:.3}{:+.3}j", p.re, p.im)).collect();
+            vec![
+                format!("{:.2}", mps_to_kmh(f.speed_mps)),
+                cell(f.natural_frequency_radps.map(|w| w / std::f64::consts::TAU), 3),
+                cell(f.damping_ratio, 3),
+                if f.stable { "yes".into() } else { "NO".into() },
+                poles.join(" "),
+                cell(deg(s.sideslip_rad), 4),
+                cell(deg(s.yaw_rate_radps), 4),
+                cell(deg(s.front_slip_rad), 4),
+                cell(deg(s.rear_slip_rad), 4),
+                cell(s.lateral_accel_g.map(|x| x * 1f64.to_radians()), 4),
+            ]
+        })
+        .collect();
+    print_table(
+        &[
+            "km/h",
+            "fn Hz",
+            "ζ",
+            "stable",
+            "poles (1/s)",
+            "β deg/deg",
+            "r (deg/s)/deg",
+            "αf deg/deg",
+            "αr deg/deg",
+            "ay g/deg",
+        ],
+        &table,
+    );
+    println!();
+    println!("Zeros (1/s)");
+    let zero_rows: Vec<Vec<String>> = per_speed
+        .iter()
+        .map(|(f, _)| {
+            let mut row = vec![format!("{:.2}", mps_to_kmh(f.speed_mps))];
+            row.extend(f.zeros.iter().map(|(_, z)| {
+                if z.is_empty() {
+                    "none".to_owned()
+                } else {
+                    z.iter()
+                        .map(|z| if z.im == 0.0 { format!("{:.3}", z.re) } else { format!("{:.3}{:+.3}j", z.re, z.im) })
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                }
+            }));
+            row
+        })
+        .collect();
+    let mut headers = vec!["km/h"];
+    headers.extend(Tf::ALL.iter().map(|tf| tf.label()));
+    print_table(&headers, &zero_rows);
+}
+
+/// Options of `fit`.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    /// CSV of points `t,y` (an optional header line is skipped), as the thesis' TireSlip.dat.
+    file: String,
+}
+
+/// Runs `fit`.
+pub fn fit(args: &FitArgs) -> anyhow::Result<()> {
+    let text = std::fs::read_to_string(&args.file).with_context(|| format!("cannot read {}", args.file))?;
+    let (mut t, mut y) = (Vec::new(), Vec::new());
+    for (i, line) in text.lines().enumerate() {
+        let row = line.trim();
+        if row.is_empty() || row.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = row.split([',', ' ', '\t']).filter(|f| !f.is_empty()).collect();
+        let parsed: Option<Vec<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
+        match parsed.as_deref() {
+            Some([a, b]) => {
+                t.push(*a);
+                y.push(*b);
+            }
+            _ if t.is_empty() && i == 0 => {} // a header line
+            _ => anyhow::bail!("{}:{}: expected two numbers `t,y`, found `{row}`", args.file, i + 1),
+        }
+    }
+    let fit = fit_magic_formula(&t, &y, THESIS_START).with_context(|| args.file.clone())?;
+    println!("Magic Formula fit of {} points from the thesis' start (B 0.7407, C 1.35, D 1.00, E -0.5):", t.len());
+    println!("  B = {:.6}\n  C = {:.6}\n  D = {:.6}\n  E = {:.6}", fit.curve.b, fit.curve.c, fit.curve.d, fit.curve.e);
+    println!("  rms error = {:.3e} ({} evaluations)", fit.rms_error, fit.evaluations);
+    Ok(())
+}

@@ -1,0 +1,83 @@
+//! Command-line definitions (clap) and dispatch. Each subcommand lives in its own file; they read files,
+//! call the library and print. Tables for people go to stdout, errors to stderr with a non-zero exit.
+
+mod bode;
+mod inputs;
+mod metrics;
+mod output;
+mod simulate;
+mod vehicle;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+pub use inputs::InputArgs;
+pub use vehicle::VehicleArgs;
+
+/// yawlab: the two-degree-of-freedom model of a car's lateral dynamics (after Kiefer, 1996).
+#[derive(Debug, Parser)]
+#[command(name = "yawlab", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Handling figures, and per speed ωn, ζ, poles, zeros and steady-state gains.
+    Metrics(metrics::MetricsArgs),
+    /// Gain and phase of the six transfer functions at a speed.
+    Bode(bode::BodeArgs),
+    /// Time simulation of one manoeuvre.
+    Simulate(simulate::SimulateArgs),
+    /// One manoeuvre per speed, spread over all cores; a row per speed.
+    Sweep(simulate::SweepArgs),
+    /// Fit the Magic Formula to (t, y) points, as the thesis' MagicFit.m.
+    Fit(metrics::FitArgs),
+    /// Open the interactive visualiser (the default).
+    #[cfg(feature = "gui")]
+    Gui(gui::GuiArgs),
+    /// Render the visualiser off-screen to a PNG, deterministically, with no display.
+    #[cfg(feature = "gui")]
+    Screenshot(gui::ScreenshotArgs),
+}
+
+#[cfg(feature = "gui")]
+mod gui;
+
+/// Parses the command line, runs the command, reports errors.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Metrics(args)) => metrics::run(&args),
+        Some(Command::Bode(args)) => bode::run(&args),
+        Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Sweep(args)) => simulate::sweep(&args),
+        Some(Command::Fit(args)) => metrics::fit(&args),
+        #[cfg(feature = "gui")]
+        Some(Command::Gui(args)) => gui::run(&args),
+        #[cfg(feature = "gui")]
+        Some(Command::Screenshot(args)) => gui::screenshot(&args),
+        None => default_command(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("yawlab: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(feature = "gui")]
+fn default_command() -> anyhow::Result<()> {
+    gui::run(&gui::GuiArgs::default())
+}
+
+#[cfg(not(feature = "gui"))]
+fn default_command() -> anyhow::Result<()> {
+    eprintln!("yawlab was built without the `gui` feature; the headless commands are:");
+    eprintln!("  yawlab metrics | bode | simulate | sweep | fit   (see `yawlab --help`)");
+    metrics::run(&metrics::MetricsArgs::default())
+}

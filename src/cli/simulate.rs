@@ -1,0 +1,249 @@
+//! `yawlab simulate` (one manoeuvre) and `yawlab sweep` (one manoeuvre per speed, on all cores).
+
+use clap::{Args, ValueEnum};
+use rayon::prelude::*;
+use yawlab::model::{GRAVITY_MPS2, Model, ModelKind, VehicleParams, kmh_to_mps};
+use yawlab::sim::{self, Method, RunOptions, Sample, Tolerances, summarize};
+
+use super::output::{cell, print_table, write_csv, write_csv_cells};
+use super::vehicle::at_speed_kmh;
+use super::{InputArgs, VehicleArgs};
+
+/// Which equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// Linear model, linear tires (section 4.5).
+    Linear,
+    /// Non-linear model, Radt / Magic Formula tires (section 4.6).
+    Nonlinear,
+}
+
+impl From<ModelArg> for ModelKind {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::Linear => Self::Linear,
+            ModelArg::Nonlinear => Self::Nonlinear,
+        }
+    }
+}
+
+/// Which integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Adaptive Bogacki–Shampine 2(3), as MATLAB's ode23 (the thesis').
+    Rk23,
+    /// Fixed-step RK4, as the live visualiser.
+    Rk4,
+}
+
+/// Integration options shared by `simulate` and `sweep`.
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    /// Model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Linear)]
+    model: ModelArg,
+    /// End time, s.
+    #[arg(long = "duration", default_value_t = 4.0, value_name = "S")]
+    duration_s: f64,
+    /// Output spacing, s.
+    #[arg(long = "output-step", default_value_t = 0.01, value_name = "S")]
+    output_step_s: f64,
+    /// Integrator.
+    #[arg(long, value_enum, default_value_t = MethodArg::Rk23)]
+    method: MethodArg,
+    /// Relative tolerance of rk23 (the thesis used 1e-5).
+    #[arg(long, default_value_t = 1e-5)]
+    rtol: f64,
+    /// Absolute tolerance of rk23, in each state's SI unit.
+    #[arg(long, default_value_t = 1e-8)]
+    atol: f64,
+    /// Step of rk4, s.
+    #[arg(long = "dt", default_value_t = 1e-3, value_name = "S")]
+    dt_s: f64,
+}
+
+impl RunArgs {
+    fn options(&self) -> anyhow::Result<RunOptions> {
+        let positive = |name: &str, v: f64, max: f64| -> anyhow::Result<()> {
+            if !(v.is_finite() && v > 0.0 && v <= max) {
+                anyhow::bail!("--{name} = {v} is outside the allowed range (0, {max}]");
+            }
+            Ok(())
+        };
+        positive("duration", self.duration_s, 3600.0)?;
+        positive("output-step", self.output_step_s, self.duration_s)?;
+        positive("rtol", self.rtol, 0.1)?;
+        positive("atol", self.atol, 1.0)?;
+        positive("dt", self.dt_s, 0.1)?;
+        let method = match self.method {
+            MethodArg::Rk23 => Method::Rk23(Tolerances { rtol: self.rtol, atol: self.atol }),
+            MethodArg::Rk4 => Method::Rk4 { dt_s: self.dt_s },
+        };
+        Ok(RunOptions { duration_s: self.duration_s, output_step_s: self.output_step_s, method })
+    }
+}
+
+/// Options of `simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Forward speed, km/h.
+    #[arg(long = "speed", value_name = "KMH")]
+    speed_kmh: f64,
+    #[command(flatten)]
+    input: InputArgs,
+    #[command(flatten)]
+    run: RunArgs,
+    /// Write CSV to FILE (`-` for stdout) instead of a table.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<String>,
+}
+
+/// The columns of `simulate`'s output.
+pub const SIMULATE_COLUMNS: [&str; 13] = [
+    "t_s",
+    "steer_deg",
+    "v_mps",
+    "r_radps",
+    "beta_deg",
+    "alpha_f_deg",
+    "alpha_r_deg",
+    "fy_f_n",
+    "fy_r_n",
+    "ay_g",
+    "x_m",
+    "y_m",
+    "psi_deg",
+];
+
+fn row(s: &Sample) -> Vec<f64> {
+    vec![
+        s.t_s,
+        s.steer_rad.to_degrees(),
+        s.v_mps,
+        s.r_radps,
+        s.beta_rad.to_degrees(),
+        s.alpha_f_rad.to_degrees(),
+        s.alpha_r_rad.to_degrees(),
+        s.fy_front_axle_n,
+        s.fy_rear_axle_n,
+        s.ay_mps2 / GRAVITY_MPS2,
+        s.x_m,
+        s.y_m,
+        s.psi_rad.to_degrees(),
+    ]
+}
+
+/// Runs `simulate`.
+pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
+    let params = at_speed_kmh(&args.vehicle.load()?, args.speed_kmh)?;
+    let input = args.input.build(params.speed_mps)?;
+    let options = args.run.options()?;
+    let model = Model::new(args.run.model.into(), &params)?;
+    let trajectory = sim::run(&model, &input, &options);
+    let rows: Vec<Vec<f64>> = trajectory.samples.iter().map(row).collect();
+    if let Some(d) = &trajectory.divergence {
+        eprintln!("yawlab: note: the car {d}; output stops there");
+    }
+    if let Some(dest) = &args.csv {
+        return write_csv(dest, &SIMULATE_COLUMNS, &rows);
+    }
+    let cells: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|v| format!("{v:.5}")).collect()).collect();
+    print_table(&SIMULATE_COLUMNS, &cells);
+    Ok(())
+}
+
+/// Options of `sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    vehicle: VehicleArgs,
+    /// Speeds FROM:TO:N in km/h, N evenly spaced speeds inclusive (e.g. 30:150:5).
+    #[arg(long, value_name = "FROM:TO:N")]
+    speeds: String,
+    #[command(flatten)]
+    input: InputArgs,
+    #[command(flatten)]
+    run: RunArgs,
+    /// Write CSV to FILE (`-` for stdout) instead of a table.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<String>,
+}
+
+fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let bad = || anyhow::anyhow!("--speeds {text}: expected FROM:TO:N, e.g. 30:150:5 (km/h, N >= 1)");
+    let [from, to, n] = parts.as_slice() else {
+        return Err(bad());
+    };
+    let (from, to): (f64, f64) = (from.parse().map_err(|_| bad())?, to.parse().map_err(|_| bad())?);
+    let n: usize = n.parse().map_err(|_| bad())?;
+    if n == 0 || !from.is_finite() || !to.is_finite() {
+        return Err(bad());
+    }
+    if n == 1 {
+        return Ok(vec![from]);
+    }
+    #[allow(clippy::cast_precision_loss)]
+    Ok((0..n).map(|i| from + (to - from) * i as f64 / (n - 1) as f64).collect())
+}
+
+/// The columns of `sweep`'s output.
+pub const SWEEP_COLUMNS: [&str; 13] = [
+    "speed_kmh",
+    "final_r_degps",
+    "peak_r_degps",
+    "t_peak_r_s",
+    "r_overshoot_pct",
+    "final_beta_deg",
+    "peak_beta_deg",
+    "final_ay_g",
+    "peak_ay_g",
+    "t_peak_ay_s",
+    "peak_alpha_f_deg",
+    "peak_alpha_r_deg",
+    "diverged_at_s",
+];
+
+/// Runs `sweep`.
+pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
+    let base = args.vehicle.load()?;
+    let speeds = parse_speeds(&args.speeds)?;
+    let options = args.run.options()?;
+    let kind: ModelKind = args.run.model.into();
+    // Validate everything before fanning out, so a bad speed is reported once, clearly.
+    let jobs: Vec<(f64, VehicleParams)> =
+        speeds.iter().map(|&kmh| Ok((kmh, at_speed_kmh(&base, kmh)?))).collect::<anyhow::Result<_>>()?;
+    let rows: Vec<Vec<Option<f64>>> = jobs
+        .par_iter()
+        .map(|(kmh, params)| -> anyhow::Result<Vec<Option<f64>>> {
+            let model = Model::new(kind, params)?;
+            let input = args.input.build(kmh_to_mps(*kmh))?;
+            let s = summarize(&model, &input, &options);
+            Ok(vec![
+                Some(*kmh),
+                Some(s.last.r_radps.to_degrees()),
+                Some(s.peak_r_radps.value.to_degrees()),
+                Some(s.peak_r_radps.t_s),
+                s.yaw_rate_overshoot_percent(),
+                Some(s.last.beta_rad.to_degrees()),
+                Some(s.peak_beta_rad.value.to_degrees()),
+                Some(s.last.ay_mps2 / GRAVITY_MPS2),
+                Some(s.peak_ay_mps2.value / GRAVITY_MPS2),
+                Some(s.peak_ay_mps2.t_s),
+                Some(s.peak_alpha_f_rad.value.to_degrees()),
+                Some(s.peak_alpha_r_rad.value.to_degrees()),
+                s.divergence.map(|d| d.t_s),
+            ])
+        })
+        .collect::<anyhow::Result<_>>()?;
+    if let Some(dest) = &args.csv {
+        let cells: Vec<Vec<String>> =
+            rows.iter().map(|r| r.iter().map(|v| v.map_or_else(String::new, |v| v.to_string())).collect()).collect();
+        return write_csv_cells(dest, &SWEEP_COLUMNS, &cells);
+    }
+    let cells: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|v| cell(*v, 4)).collect()).collect();
+    print_table(&SWEEP_COLUMNS, &cells);
+    Ok(())
+}

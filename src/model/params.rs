@@ -1,0 +1,371 @@
+//! Vehicle parameters: the one [`VehicleParams`] type, its defaults (the thesis' sample sedan,
+//! appendix C.2), validation, and the TOML file form.
+//!
+//! Everything here is in SI units and radians. Files may give cornering stiffness per tire in N/deg, as
+//! the thesis does, with the unit in the key; they are converted on reading. This module reads and writes
+//! text only: opening files is the caller's job (the core touches no file system).
+
+use serde::{Deserialize, Serialize};
+
+use crate::tire::RadtMagicParams;
+
+/// Standard gravity as the thesis uses it (appendix C.2), m/s².
+pub const GRAVITY_MPS2: f64 = 9.81;
+
+/// The lowest forward speed the model accepts, m/s (1 km/h). The equations divide by u.
+pub const MIN_SPEED_MPS: f64 = 1.0 / 3.6;
+
+/// Converts km/h to m/s.
+#[must_use]
+pub fn kmh_to_mps(kmh: f64) -> f64 {
+    kmh / 3.6
+}
+
+/// Converts m/s to km/h.
+#[must_use]
+pub fn mps_to_kmh(mps: f64) -> f64 {
+    mps * 3.6
+}
+
+/// Parameters of the two-degree-of-freedom vehicle, SI units. Axes are SAE J670e: x forward, y right,
+/// z down; cornering stiffnesses are negative (Fy = Cα·α).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleParams {
+    /// Gross vehicle mass m, kg. Default 1775 (thesis C.2).
+    pub mass_kg: f64,
+    /// Yaw moment of inertia Izz, kg·m². Default 1960.
+    pub yaw_inertia_kg_m2: f64,
+    /// Fraction f of the weight on the front axle, in (0, 1). Default 0.52.
+    pub front_weight_fraction: f64,
+    /// Wheelbase L, m. Default 2.372.
+    pub wheelbase_m: f64,
+    /// Distance c from the front axle back to the point where the aerodynamic side force acts, m. Default 1.25.
+    pub aero_point_from_front_m: f64,
+    /// Cornering stiffness Cf of ONE front tire, N/rad, negative. Default −1230.5 N/deg.
+    pub front_cornering_stiffness_n_per_rad: f64,
+    /// Cornering stiffness Cr of ONE rear tire, N/rad, negative. Default −1155.5 N/deg.
+    pub rear_cornering_stiffness_n_per_rad: f64,
+    /// Forward speed u, m/s, held constant (the model has no longitudinal dynamics). Default 100 km/h.
+    pub speed_mps: f64,
+    /// Track width, m. The 2-DOF model has no track: this is used only to draw the car. Default 1.55
+    /// (not in the thesis; a typical mid-size sedan).
+    pub track_width_m: f64,
+    /// Coefficients of the non-linear (Radt / Magic Formula) tire, the thesis' Table 3.1 by default.
+    pub tire: RadtMagicParams,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        Self::thesis_sedan()
+    }
+}
+
+/// One field that [`VehicleParams::validate`] rejected.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field} = {value} is outside the allowed range {allowed}")]
+pub struct ParamError {
+    /// The field's name as it appears in files, e.g. `mass_kg`.
+    pub field: &'static str,
+    /// The rejected value, in the field's own unit.
+    pub value: f64,
+    /// The allowed range, in words, e.g. `> 0 and finite`.
+    pub allowed: &'static str,
+}
+
+/// A vehicle file that could not be used.
+#[derive(Debug, thiserror::Error)]
+pub enum VehicleFileError {
+    /// The text is not valid TOML for a vehicle, or names an unknown key. Names the file, line and column.
+    #[error("{file}:{line}:{column}: {message}")]
+    Toml {
+        /// The file's name as the user gave it.
+        file: String,
+        /// 1-based line of the error.
+        line: usize,
+        /// 1-based column of the error.
+        column: usize,
+        /// What is wrong there.
+        message: String,
+    },
+    /// The file parsed but a value is out of range.
+    #[error("{file}: {source}")]
+    Invalid {
+        /// The file's name as the user gave it.
+        file: String,
+        /// The rejected field.
+        #[source]
+        source: ParamError,
+    },
+}
+
+const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+
+impl VehicleParams {
+    /// The thesis' sample sedan (appendix C.2) at 100 km/h.
+    #[must_use]
+    pub fn thesis_sedan() -> Self {
+        Self {
+            mass_kg: 1775.0,
+            yaw_inertia_kg_m2: 1960.0,
+            front_weight_fraction: 0.52,
+            wheelbase_m: 2.372,
+            aero_point_from_front_m: 1.25,
+            front_cornering_stiffness_n_per_rad: -1230.5 * DEG_PER_RAD,
+            rear_cornering_stiffness_n_per_rad: -1155.5 * DEG_PER_RAD,
+            speed_mps: kmh_to_mps(100.0),
+            track_width_m: 1.55,
+            tire: RadtMagicParams::thesis_table_3_1(),
+        }
+    }
+
+    /// The same car at another forward speed.
+    #[must_use]
+    pub fn with_speed_mps(&self, speed_mps: f64) -> Self {
+        Self { speed_mps, ..self.clone() }
+    }
+
+    /// Distance a from the front axle to the centre of gravity, m: a = (1 − f)·L.
+    #[must_use]
+    pub fn a_m(&self) -> f64 {
+        (1.0 - self.front_weight_fraction) * self.wheelbase_m
+    }
+
+    /// Distance b from the rear axle to the centre of gravity, m: b = f·L.
+    #[must_use]
+    pub fn b_m(&self) -> f64 {
+        self.front_weight_fraction * self.wheelbase_m
+    }
+
+    /// Front axle cornering stiffness (two tires), N/rad.
+    #[must_use]
+    pub fn front_axle_stiffness_n_per_rad(&self) -> f64 {
+        2.0 * self.front_cornering_stiffness_n_per_rad
+    }
+
+    /// Rear axle cornering stiffness (two tires), N/rad.
+    #[must_use]
+    pub fn rear_axle_stiffness_n_per_rad(&self) -> f64 {
+        2.0 * self.rear_cornering_stiffness_n_per_rad
+    }
+
+    /// Normal load on one front tire, N, on a road of side slope `slope_rad`: m g f / 2 · cos θ.
+    #[must_use]
+    pub fn front_tire_load_n(&self, slope_rad: f64) -> f64 {
+        self.mass_kg * GRAVITY_MPS2 * self.front_weight_fraction / 2.0 * slope_rad.cos()
+    }
+
+    /// Normal load on one rear tire, N: m g (1 − f) / 2 · cos θ.
+    #[must_use]
+    pub fn rear_tire_load_n(&self, slope_rad: f64) -> f64 {
+        self.mass_kg * GRAVITY_MPS2 * (1.0 - self.front_weight_fraction) / 2.0 * slope_rad.cos()
+    }
+
+    /// Checks every field against what the model can take. The first field out of range is reported
+    /// with its value and the allowed range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        fn positive(field: &'static str, value: f64) -> Result<(), ParamError> {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(ParamError { field, value, allowed: "> 0 and finite" })
+            }
+        }
+        fn negative(field: &'static str, value: f64) -> Result<(), ParamError> {
+            if value.is_finite() && value < 0.0 {
+                Ok(())
+            } else {
+                Err(ParamError { field, value, allowed: "< 0 and finite (SAE sign: a tire's force opposes its slip)" })
+            }
+        }
+        fn finite(field: &'static str, value: f64) -> Result<(), ParamError> {
+            if value.is_finite() { Ok(()) } else { Err(ParamError { field, value, allowed: "finite" }) }
+        }
+        positive("mass_kg", self.mass_kg)?;
+        positive("yaw_inertia_kg_m2", self.yaw_inertia_kg_m2)?;
+        let f = self.front_weight_fraction;
+        if !(f.is_finite() && f > 0.0 && f < 1.0) {
+            return Err(ParamError { field: "front_weight_fraction", value: f, allowed: "(0, 1)" });
+        }
+        positive("wheelbase_m", self.wheelbase_m)?;
+        finite("aero_point_from_front_m", self.aero_point_from_front_m)?;
+        negative("front_cornering_stiffness_n_per_rad", self.front_cornering_stiffness_n_per_rad)?;
+        negative("rear_cornering_stiffness_n_per_rad", self.rear_cornering_stiffness_n_per_rad)?;
+        let u = self.speed_mps;
+        if !(u.is_finite() && u >= MIN_SPEED_MPS) {
+            return Err(ParamError {
+                field: "speed_mps",
+                value: u,
+                allowed: ">= 0.2778 m/s (1 km/h) and finite: the model divides by the forward speed",
+            });
+        }
+        positive("track_width_m", self.track_width_m)?;
+        self.tire.validate()
+    }
+
+    /// Reads a vehicle from TOML text. `file` names the source in errors. Unknown keys are rejected;
+    /// missing keys take the thesis sedan's values; the result is validated.
+    pub fn from_toml_str(text: &str, file: &str) -> Result<Self, VehicleFileError> {
+        let raw: VehicleFile = toml::from_str(text).map_err(|e| toml_error(text, file, &e))?;
+        let params = raw.into_params().map_err(|(key, message)| {
+            let line = text.lines().position(|l| l.trim_start().starts_with(key)).map_or(1, |i| i + 1);
+            VehicleFileError::Toml { file: file.to_owned(), line, column: 1, message }
+        })?;
+        params.validate().map_err(|source| VehicleFileError::Invalid { file: file.to_owned(), source })?;
+        Ok(params)
+    }
+
+    /// Writes the vehicle as TOML, cornering stiffness per tire in N/deg and speed in km/h as the thesis
+    /// gives them, so the file reads like the thesis' parameter listing.
+    #[must_use]
+    pub fn to_toml_string(&self) -> String {
+        let file = VehicleFile {
+            mass_kg: Some(self.mass_kg),
+            yaw_inertia_kg_m2: Some(self.yaw_inertia_kg_m2),
+            front_weight_fraction: Some(self.front_weight_fraction),
+            wheelbase_m: Some(self.wheelbase_m),
+            aero_point_from_front_m: Some(self.aero_point_from_front_m),
+            front_cornering_stiffness_n_per_deg: Some(self.front_cornering_stiffness_n_per_rad / DEG_PER_RAD),
+            front_cornering_stiffness_n_per_rad: None,
+            rear_cornering_stiffness_n_per_deg: Some(self.rear_cornering_stiffness_n_per_rad / DEG_PER_RAD),
+            rear_cornering_stiffness_n_per_rad: None,
+            speed_kmh: Some(mps_to_kmh(self.speed_mps)),
+            speed_mps: None,
+            track_width_m: Some(self.track_width_m),
+            tire: Some(self.tire.clone()),
+        };
+        // Serialising plain numbers and a table cannot fail.
+        toml::to_string(&file).unwrap_or_default()
+    }
+}
+
+/// The file form: every key optional (the thesis sedan fills the gaps), stiffness and speed in either
+/// unit, the unit in the key.
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VehicleFile {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    mass_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    yaw_inertia_kg_m2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    front_weight_fraction: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wheelbase_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    aero_point_from_front_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    front_cornering_stiffness_n_per_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    front_cornering_stiffness_n_per_rad: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rear_cornering_stiffness_n_per_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rear_cornering_stiffness_n_per_rad: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    speed_kmh: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    speed_mps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    track_width_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tire: Option<RadtMagicParams>,
+}
+
+impl VehicleFile {
+    /// Fills the gaps from the thesis sedan. Giving one quantity in two units is an error naming both keys.
+    fn into_params(self) -> Result<VehicleParams, (&'static str, String)> {
+        fn one_of(
+            deg_key: &'static str,
+            deg: Option<f64>,
+            rad: Option<f64>,
+            rad_key: &'static str,
+            per_rad_from_deg: f64,
+        ) -> Result<Option<f64>, (&'static str, String)> {
+            match (deg, rad) {
+                (Some(_), Some(_)) => Err((deg_key, format!("give either `{deg_key}` or `{rad_key}`, not both"))),
+                (Some(d), None) => Ok(Some(d * per_rad_from_deg)),
+                (None, r) => Ok(r),
+            }
+        }
+        let d = VehicleParams::thesis_sedan();
+        let cf = one_of(
+            "front_cornering_stiffness_n_per_deg",
+            self.front_cornering_stiffness_n_per_deg,
+            self.front_cornering_stiffness_n_per_rad,
+            "front_cornering_stiffness_n_per_rad",
+            DEG_PER_RAD,
+        )?;
+        let cr = one_of(
+            "rear_cornering_stiffness_n_per_deg",
+            self.rear_cornering_stiffness_n_per_deg,
+            self.rear_cornering_stiffness_n_per_rad,
+            "rear_cornering_stiffness_n_per_rad",
+            DEG_PER_RAD,
+        )?;
+        let speed = one_of("speed_kmh", self.speed_kmh, self.speed_mps, "speed_mps", 1.0 / 3.6)?;
+        Ok(VehicleParams {
+            mass_kg: self.mass_kg.unwrap_or(d.mass_kg),
+            yaw_inertia_kg_m2: self.yaw_inertia_kg_m2.unwrap_or(d.yaw_inertia_kg_m2),
+            front_weight_fraction: self.front_weight_fraction.unwrap_or(d.front_weight_fraction),
+            wheelbase_m: self.wheelbase_m.unwrap_or(d.wheelbase_m),
+            aero_point_from_front_m: self.aero_point_from_front_m.unwrap_or(d.aero_point_from_front_m),
+            front_cornering_stiffness_n_per_rad: cf.unwrap_or(d.front_cornering_stiffness_n_per_rad),
+            rear_cornering_stiffness_n_per_rad: cr.unwrap_or(d.rear_cornering_stiffness_n_per_rad),
+            speed_mps: speed.unwrap_or(d.speed_mps),
+            track_width_m: self.track_width_m.unwrap_or(d.track_width_m),
+            tire: self.tire.unwrap_or(d.tire),
+        })
+    }
+}
+
+/// Turns a TOML error into one naming the file, line and column.
+fn toml_error(text: &str, file: &str, e: &toml::de::Error) -> VehicleFileError {
+    let (line, column) = e.span().map_or((1, 1), |span| line_column(text, span.start));
+    VehicleFileError::Toml { file: file.to_owned(), line, column, message: e.message().to_owned() }
+}
+
+/// 1-based line and column of byte offset `at` in `text`.
+fn line_column(text: &str, at: usize) -> (usize, usize) {
+    let before = &text[..at.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
+}
+
+/// The presets shipped in `assets/vehicles/`, embedded so the browser build and the CLI have them too.
+pub const PRESETS: &[(&str, &str)] = &[
+    ("thesis-sedan", include_str!("../../assets/vehicles/thesis-sedan.toml")),
+    ("oversteer-sedan", include_str!("../../assets/vehicles/oversteer-sedan.toml")),
+];
+
+/// Loads a preset by name (e.g. `thesis-sedan`).
+pub fn preset(name: &str) -> Result<VehicleParams, PresetError> {
+    let (file, text) = PRESETS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .ok_or_else(|| PresetError::Unknown { name: name.to_owned(), known: preset_names().join(", ") })?;
+    VehicleParams::from_toml_str(text, &format!("assets/vehicles/{file}.toml")).map_err(PresetError::File)
+}
+
+/// The names of the shipped presets.
+#[must_use]
+pub fn preset_names() -> Vec<&'static str> {
+    PRESETS.iter().map(|(n, _)| *n).collect()
+}
+
+/// A preset that could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum PresetError {
+    /// No preset has that name.
+    #[error("no preset named `{name}`; known presets: {known}")]
+    Unknown {
+        /// The name asked for.
+        name: String,
+        /// The names on offer, comma-separated.
+        known: String,
+    },
+    /// The preset's file is broken (a bug in the shipped assets).
+    #[error(transparent)]
+    File(VehicleFileError),
+}

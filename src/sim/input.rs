@@ -1,0 +1,372 @@
+//! Inputs in time: the thesis' steer profiles (SteerAngle.m, appendix C.4), step disturbances, a measured
+//! steer history, and sums of them ([`InputSpec`]). An input knows its breakpoints, the instants where it
+//! is not smooth, so the adaptive integrator can land on them exactly.
+
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+use crate::model::Inputs;
+
+/// The thesis' steer profiles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SteerShape {
+    /// δ0 for t ≥ t0.
+    Step,
+    /// Rises linearly from 0 at t0 to δ0 at t0 + tr, then holds.
+    RampStep,
+    /// Rises over tr, holds for td, falls back to 0 over tr.
+    RampSquare,
+    /// δ0 sin(2π (t − t0)/ts) for t ≥ t0.
+    Sine,
+}
+
+impl SteerShape {
+    /// Every shape, in the thesis' order.
+    pub const ALL: [Self; 4] = [Self::Step, Self::RampStep, Self::RampSquare, Self::Sine];
+
+    /// The command-line name, e.g. `ramp-square`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Step => "step",
+            Self::RampStep => "ramp-step",
+            Self::RampSquare => "ramp-square",
+            Self::Sine => "sine",
+        }
+    }
+}
+
+/// One steer profile with its magnitude and times. Defaults are the thesis' (DOF2Control.m, C.1).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SteerProfile {
+    /// Which profile.
+    pub shape: SteerShape,
+    /// Magnitude δ0, rad. Default 1°.
+    pub magnitude_rad: f64,
+    /// Start t0, s. Default 0.
+    pub start_s: f64,
+    /// Ramp time tr, s. Default 0.2.
+    pub ramp_s: f64,
+    /// Dwell td of the ramp square, s. Default 1.0.
+    pub dwell_s: f64,
+    /// Period ts of the sine, s. Default 1.0.
+    pub period_s: f64,
+}
+
+impl SteerProfile {
+    /// The thesis' defaults for a shape: 1°, t0 = 0, tr = 0.2 s, td = 1.0 s, ts = 1 s.
+    #[must_use]
+    pub fn thesis(shape: SteerShape) -> Self {
+        Self { shape, magnitude_rad: 1f64.to_radians(), start_s: 0.0, ramp_s: 0.2, dwell_s: 1.0, period_s: 1.0 }
+    }
+
+    /// δ(t), rad, as SteerAngle.m computes it.
+    #[must_use]
+    #[inline]
+    pub fn at(&self, t_s: f64) -> f64 {
+        let (d0, t0, tr, td) = (self.magnitude_rad, self.start_s, self.ramp_s, self.dwell_s);
+        if t_s < t0 {
+            return 0.0;
+        }
+        match self.shape {
+            SteerShape::Step => d0,
+            SteerShape::RampStep => {
+                if t_s < t0 + tr {
+                    d0 * (t_s - t0) / tr
+                } else {
+                    d0
+                }
+            }
+            SteerShape::RampSquare => {
+                if t_s < t0 + tr {
+                    d0 * (t_s - t0) / tr
+                } else if t_s < t0 + tr + td {
+                    d0
+                } else if t_s < t0 + 2.0 * tr + td {
+                    d0 * (t0 + td + 2.0 * tr - t_s) / tr
+                } else {
+                    0.0
+                }
+            }
+            SteerShape::Sine => d0 * (TAU * (t_s - t0) / self.period_s).sin(),
+        }
+    }
+
+    fn breakpoints(&self, out: &mut Vec<f64>) {
+        let (t0, tr, td) = (self.start_s, self.ramp_s, self.dwell_s);
+        out.push(t0);
+        match self.shape {
+            SteerShape::Step | SteerShape::Sine => {}
+            SteerShape::RampStep => out.push(t0 + tr),
+            SteerShape::RampSquare => out.extend([t0 + tr, t0 + tr + td, t0 + 2.0 * tr + td]),
+        }
+    }
+}
+
+/// A steer history sampled in time, interpolated linearly, held at its end values outside its span.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SteerHistory {
+    t_s: Vec<f64>,
+    steer_rad: Vec<f64>,
+}
+
+/// A steer-history CSV that could not be used. Names the file, line and field.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum HistoryError {
+    /// A value is not a number, or is not finite.
+    #[error("{file}:{line}: field `{field}` = `{value}` is not a finite number")]
+    NotANumber {
+        /// The file's name as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The column's name.
+        field: String,
+        /// The text found.
+        value: String,
+    },
+    /// A row has the wrong number of fields.
+    #[error("{file}:{line}: expected 2 fields (time, steer), found {found}")]
+    FieldCount {
+        /// The file's name as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// Fields found.
+        found: usize,
+    },
+    /// Times must increase strictly.
+    #[error("{file}:{line}: field `{field}` = {value} must be greater than the previous time {previous}")]
+    NotIncreasing {
+        /// The file's name as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The time column's name.
+        field: String,
+        /// The time found.
+        value: f64,
+        /// The time on the row before.
+        previous: f64,
+    },
+    /// The header names no unit for the steer column.
+    #[error("{file}:1: steer column `{header}` must say its unit: `steer_deg` or `steer_rad`")]
+    Unit {
+        /// The file's name as given.
+        file: String,
+        /// The header found.
+        header: String,
+    },
+    /// No data rows.
+    #[error("{file}: no data rows (expected a header `t_s,steer_deg` then rows of time, steer)")]
+    Empty {
+        /// The file's name as given.
+        file: String,
+    },
+}
+
+impl SteerHistory {
+    /// From samples (times strictly increasing, s; steer, rad). Returns `None` if empty or not increasing.
+    #[must_use]
+    pub fn new(t_s: Vec<f64>, steer_rad: Vec<f64>) -> Option<Self> {
+        let ok = !t_s.is_empty()
+            && t_s.len() == steer_rad.len()
+            && t_s.windows(2).all(|w| w[1] > w[0])
+            && t_s.iter().chain(&steer_rad).all(|x| x.is_finite());
+        ok.then_some(Self { t_s, steer_rad })
+    }
+
+    /// Reads `time,steer` rows. An optional header names the columns; its steer column must say its unit
+    /// (`steer_deg` or `steer_rad`). Without a header, steer is in degrees, as the thesis gives it. Blank
+    /// lines and lines starting with `#` are skipped. `file` names the source in errors.
+    pub fn from_csv_str(text: &str, file: &str) -> Result<Self, HistoryError> {
+        let mut names = ("t_s".to_owned(), "steer_deg".to_owned());
+        let mut per_unit = 1f64.to_radians();
+        let (mut t_s, mut steer_rad) = (Vec::new(), Vec::new());
+        let mut header_seen = false;
+        for (index, raw) in text.lines().enumerate() {
+            let line = index + 1;
+            let row = raw.trim();
+            if row.is_empty() || row.starts_with('#') {
+                continue;
+            }
+            let fields: Vec<&str> = row.split(',').map(str::trim).collect();
+            if fields.len() != 2 {
+                return Err(HistoryError::FieldCount { file: file.to_owned(), line, found: fields.len() });
+            }
+            if !header_seen && t_s.is_empty() && fields[0].parse::<f64>().is_err() {
+                header_seen = true;
+                let steer = fields[1].to_ascii_lowercase();
+                per_unit = if steer.contains("rad") {
+                    1.0
+                } else if steer.contains("deg") {
+                    1f64.to_radians()
+                } else {
+                    return Err(HistoryError::Unit { file: file.to_owned(), header: fields[1].to_owned() });
+                };
+                names = (fields[0].to_owned(), fields[1].to_owned());
+                continue;
+            }
+            let parse = |value: &str, field: &str| {
+                value.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| HistoryError::NotANumber {
+                    file: file.to_owned(),
+                    line,
+                    field: field.to_owned(),
+                    value: value.to_owned(),
+                })
+            };
+            let t = parse(fields[0], &names.0)?;
+            let steer = parse(fields[1], &names.1)?;
+            if let Some(&previous) = t_s.last()
+                && t <= previous
+            {
+                return Err(HistoryError::NotIncreasing {
+                    file: file.to_owned(),
+                    line,
+                    field: names.0.clone(),
+                    value: t,
+                    previous,
+                });
+            }
+            t_s.push(t);
+            steer_rad.push(steer * per_unit);
+        }
+        if t_s.is_empty() {
+            return Err(HistoryError::Empty { file: file.to_owned() });
+        }
+        Ok(Self { t_s, steer_rad })
+    }
+
+    /// δ(t), rad.
+    #[must_use]
+    pub fn at(&self, t_s: f64) -> f64 {
+        let n = self.t_s.len();
+        if t_s <= self.t_s[0] {
+            return self.steer_rad[0];
+        }
+        if t_s >= self.t_s[n - 1] {
+            return self.steer_rad[n - 1];
+        }
+        // The first sample strictly after t; 1 ≤ i < n here.
+        let i = self.t_s.partition_point(|&x| x <= t_s);
+        let (t0, t1) = (self.t_s[i - 1], self.t_s[i]);
+        let (d0, d1) = (self.steer_rad[i - 1], self.steer_rad[i]);
+        d0 + (d1 - d0) * (t_s - t0) / (t1 - t0)
+    }
+
+    /// The sample times, s.
+    #[must_use]
+    pub fn times_s(&self) -> &[f64] {
+        &self.t_s
+    }
+}
+
+/// One component of an input.
+#[derive(Clone, Debug, PartialEq)]
+pub enum InputComponent {
+    /// A steer profile.
+    Steer(SteerProfile),
+    /// A step of aerodynamic side force of `force_n` N at `start_s`.
+    AeroStep {
+        /// Force, N (> 0 pushes right). The thesis uses 10 000 N.
+        force_n: f64,
+        /// Start, s.
+        start_s: f64,
+    },
+    /// A step of road side slope of `slope_rad` at `start_s`.
+    SlopeStep {
+        /// Slope, rad (> 0 falls away to the right). The thesis uses 1°.
+        slope_rad: f64,
+        /// Start, s.
+        start_s: f64,
+    },
+    /// A measured steer history.
+    SteerHistory(Arc<SteerHistory>),
+}
+
+/// The sum of any number of input components. Empty means no input.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct InputSpec {
+    /// The components, summed.
+    pub components: Vec<InputComponent>,
+}
+
+impl InputSpec {
+    /// No input at all.
+    #[must_use]
+    pub fn none() -> Self {
+        Self::default()
+    }
+
+    /// One component.
+    #[must_use]
+    pub fn single(component: InputComponent) -> Self {
+        Self { components: vec![component] }
+    }
+
+    /// A steer profile alone.
+    #[must_use]
+    pub fn steer(profile: SteerProfile) -> Self {
+        Self::single(InputComponent::Steer(profile))
+    }
+
+    /// This input plus another component.
+    #[must_use]
+    pub fn with(mut self, component: InputComponent) -> Self {
+        self.components.push(component);
+        self
+    }
+
+    /// The inputs at time `t_s`.
+    #[must_use]
+    #[inline]
+    pub fn at(&self, t_s: f64) -> Inputs {
+        let mut inputs = Inputs::default();
+        for c in &self.components {
+            match c {
+                InputComponent::Steer(p) => inputs.steer_rad += p.at(t_s),
+                InputComponent::AeroStep { force_n, start_s } => {
+                    if t_s >= *start_s {
+                        inputs.aero_force_n += force_n;
+                    }
+                }
+                InputComponent::SlopeStep { slope_rad, start_s } => {
+                    if t_s >= *start_s {
+                        inputs.slope_rad += slope_rad;
+                    }
+                }
+                InputComponent::SteerHistory(h) => inputs.steer_rad += h.at(t_s),
+            }
+        }
+        inputs
+    }
+
+    /// The instants in (t_from, t_to) where the input is not smooth, sorted, without duplicates.
+    #[must_use]
+    pub fn breakpoints(&self, t_from_s: f64, t_to_s: f64) -> Vec<f64> {
+        let mut out = Vec::new();
+        for c in &self.components {
+            match c {
+                InputComponent::Steer(p) => p.breakpoints(&mut out),
+                InputComponent::AeroStep { start_s, .. } | InputComponent::SlopeStep { start_s, .. } => {
+                    out.push(*start_s);
+                }
+                InputComponent::SteerHistory(h) => out.extend_from_slice(h.times_s()),
+            }
+        }
+        out.retain(|&t| t > t_from_s && t < t_to_s);
+        out.sort_by(f64::total_cmp);
+        out.dedup();
+        out
+    }
+
+    /// The frequency of the first sine steer, Hz, if there is one (the Bode plot marks it).
+    #[must_use]
+    pub fn sine_frequency_hz(&self) -> Option<f64> {
+        self.components.iter().find_map(|c| match c {
+            InputComponent::Steer(p) if p.shape == SteerShape::Sine && p.period_s > 0.0 => Some(1.0 / p.period_s),
+            _ => None,
+        })
+    }
+}

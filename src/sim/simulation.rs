@@ -1,0 +1,360 @@
+//! The simulation: a model, an input and a state (v, r, X, Y, ψ) advanced in time, with the outputs the
+//! thesis plots. [`Simulation`] is the live, fixed-step form (RK4) the visualiser steps; [`run`] is the
+//! offline form with either integrator, for the command line and for tests.
+//!
+//! The path on the ground is integrated with the dynamics: Ẋ = u cos ψ − v sin ψ, Ẏ = u sin ψ + v cos ψ,
+//! ψ̇ = r, with X forward and Y to the right at t = 0 (SAE axes seen from above: positive r turns right).
+//! No clock, thread or file is touched here.
+
+use serde::Serialize;
+
+use super::InputSpec;
+use super::integrate::{Flow, IntegrationError, Rk23Request, Rk23Stats, Tolerances, rk4_step, rk23};
+use crate::model::{Inputs, LateralModel, Model};
+
+/// Length of the integrated state [v, r, X, Y, ψ].
+pub const STATE_LEN: usize = 5;
+
+/// A yaw rate beyond which a run is called diverged and stopped, rad/s (two turns a second).
+pub const DIVERGED_YAW_RATE_RADPS: f64 = 4.0 * std::f64::consts::PI;
+
+/// A lateral velocity beyond which a run is called diverged, as a multiple of the forward speed.
+pub const DIVERGED_LATERAL_SPEED_RATIO: f64 = 20.0;
+
+/// Everything the thesis plots, at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Steer angle δ, rad.
+    pub steer_rad: f64,
+    /// Aerodynamic side force, N.
+    pub aero_force_n: f64,
+    /// Road side slope, rad.
+    pub slope_rad: f64,
+    /// Lateral velocity v, m/s.
+    pub v_mps: f64,
+    /// Yaw rate r, rad/s.
+    pub r_radps: f64,
+    /// Sideslip angle β, rad.
+    pub beta_rad: f64,
+    /// Front tire slip angle αf, rad.
+    pub alpha_f_rad: f64,
+    /// Rear tire slip angle αr, rad.
+    pub alpha_r_rad: f64,
+    /// Front axle lateral force (two tires), N.
+    pub fy_front_axle_n: f64,
+    /// Rear axle lateral force (two tires), N.
+    pub fy_rear_axle_n: f64,
+    /// Lateral acceleration ay = v̇ + u r, m/s².
+    pub ay_mps2: f64,
+    /// Position on the ground, forward at t = 0, m.
+    pub x_m: f64,
+    /// Position on the ground, to the right at t = 0, m.
+    pub y_m: f64,
+    /// Heading ψ, rad (clockwise seen from above).
+    pub psi_rad: f64,
+}
+
+/// Why a run was called diverged.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Divergence {
+    /// When, s.
+    pub t_s: f64,
+    /// What happened.
+    pub reason: DivergenceReason,
+}
+
+/// The criterion a diverged run met.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DivergenceReason {
+    /// |r| passed [`DIVERGED_YAW_RATE_RADPS`]: the car is spinning up without bound.
+    YawRate,
+    /// |v| passed [`DIVERGED_LATERAL_SPEED_RATIO`] times the forward speed.
+    LateralSpeed,
+    /// The state stopped being a finite number.
+    NotFinite,
+    /// The adaptive integrator could not continue.
+    StepTooSmall,
+}
+
+impl std::fmt::Display for Divergence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let what = match self.reason {
+            DivergenceReason::YawRate => "yaw rate passed 720 deg/s (the car spins up without bound)",
+            DivergenceReason::LateralSpeed => "lateral speed passed 20 times the forward speed",
+            DivergenceReason::NotFinite => "the state became infinite",
+            DivergenceReason::StepTooSmall => "the integrator's step size collapsed",
+        };
+        write!(f, "diverged at t = {:.3} s: {what}", self.t_s)
+    }
+}
+
+/// The state derivative [v̇, ṙ, Ẋ, Ẏ, ψ̇].
+#[inline]
+pub fn derivatives<M: LateralModel>(model: &M, inputs: &Inputs, y: &[f64; STATE_LEN]) -> [f64; STATE_LEN] {
+    let [v, r, _, _, psi] = *y;
+    let e = model.evaluate(v, r, inputs);
+    let u = model.speed_mps();
+    let (sin_psi, cos_psi) = psi.sin_cos();
+    [e.v_dot_mps2, e.r_dot_radps2, u * cos_psi - v * sin_psi, u * sin_psi + v * cos_psi, r]
+}
+
+/// The outputs at time `t_s` and state `y`.
+#[must_use]
+pub fn sample_at<M: LateralModel>(model: &M, input: &InputSpec, t_s: f64, y: &[f64; STATE_LEN]) -> Sample {
+    let inputs = input.at(t_s);
+    let [v, r, x, yy, psi] = *y;
+    let e = model.evaluate(v, r, &inputs);
+    Sample {
+        t_s,
+        steer_rad: inputs.steer_rad,
+        aero_force_n: inputs.aero_force_n,
+        slope_rad: inputs.slope_rad,
+        v_mps: v,
+        r_radps: r,
+        beta_rad: e.beta_rad,
+        alpha_f_rad: e.alpha_f_rad,
+        alpha_r_rad: e.alpha_r_rad,
+        fy_front_axle_n: e.fy_front_axle_n,
+        fy_rear_axle_n: e.fy_rear_axle_n,
+        ay_mps2: e.v_dot_mps2 + model.speed_mps() * r,
+        x_m: x,
+        y_m: yy,
+        psi_rad: psi,
+    }
+}
+
+/// Checks a state against the divergence criteria.
+#[must_use]
+pub fn divergence_of(y: &[f64; STATE_LEN], speed_mps: f64) -> Option<DivergenceReason> {
+    if y.iter().any(|x| !x.is_finite()) {
+        Some(DivergenceReason::NotFinite)
+    } else if y[1].abs() > DIVERGED_YAW_RATE_RADPS {
+        Some(DivergenceReason::YawRate)
+    } else if y[0].abs() > DIVERGED_LATERAL_SPEED_RATIO * speed_mps {
+        Some(DivergenceReason::LateralSpeed)
+    } else {
+        None
+    }
+}
+
+/// How to integrate an offline run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    /// Adaptive Bogacki–Shampine 2(3), as MATLAB's ode23.
+    Rk23(Tolerances),
+    /// Fixed-step RK4 of step `dt_s`, as the live thread.
+    Rk4 {
+        /// Step, s.
+        dt_s: f64,
+    },
+}
+
+/// What to run offline.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunOptions {
+    /// End time, s (from t = 0, at rest).
+    pub duration_s: f64,
+    /// Spacing of the output samples, s.
+    pub output_step_s: f64,
+    /// The integrator.
+    pub method: Method,
+}
+
+impl Default for RunOptions {
+    /// The thesis' runs: 4 s, ode23 at tolerance 1e−5; output every 10 ms.
+    fn default() -> Self {
+        Self { duration_s: 4.0, output_step_s: 0.01, method: Method::Rk23(Tolerances::default()) }
+    }
+}
+
+/// The result of an offline run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trajectory {
+    /// Output samples at the requested times, up to the end or the divergence.
+    pub samples: Vec<Sample>,
+    /// Set when the run stopped because the car diverged.
+    pub divergence: Option<Divergence>,
+    /// Work done by the adaptive integrator (zero for RK4).
+    pub stats: Rk23Stats,
+}
+
+/// The output times 0, Δ, 2Δ, … up to `duration_s` inclusive (computed as i·Δ, not by accumulation).
+#[must_use]
+pub fn output_times(duration_s: f64, output_step_s: f64) -> Vec<f64> {
+    if !(output_step_s > 0.0 && duration_s >= 0.0) {
+        return vec![0.0];
+    }
+    let n = (duration_s / output_step_s + 1e-9).floor();
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss, clippy::cast_precision_loss)]
+    let mut times: Vec<f64> = (0..=n as usize).map(|i| i as f64 * output_step_s).collect();
+    if times.last().is_some_and(|&t| duration_s - t > 1e-9 * output_step_s.max(1.0)) {
+        times.push(duration_s);
+    }
+    times
+}
+
+/// Runs a model from rest (v = r = 0, at the origin heading along X) through `input`, calling
+/// `observe` with each output sample; returning [`Flow::Stop`] ends the run. Returns the divergence, if
+/// any, and the integrator's work.
+pub fn run_with<M: LateralModel>(
+    model: &M,
+    input: &InputSpec,
+    options: &RunOptions,
+    mut observe: impl FnMut(&Sample) -> Flow,
+) -> (Option<Divergence>, Rk23Stats) {
+    let times = output_times(options.duration_s, options.output_step_s);
+    let u = model.speed_mps();
+    let mut divergence = None;
+    match options.method {
+        Method::Rk23(tol) => {
+            let breakpoints = input.breakpoints(0.0, options.duration_s);
+            let f = |t: f64, y: &[f64; STATE_LEN]| derivatives(model, &input.at(t), y);
+            let request = Rk23Request {
+                t0: 0.0,
+                y0: [0.0; STATE_LEN],
+                t_end: options.duration_s,
+                breakpoints: &breakpoints,
+                t_out: &times,
+                tol,
+            };
+            let result = rk23(f, &request, |t, y| {
+                if let Some(reason) = divergence_of(y, u) {
+                    divergence = Some(Divergence { t_s: t, reason });
+                    return Flow::Stop;
+                }
+                observe(&sample_at(model, input, t, y))
+            });
+            match result {
+                Ok(stats) => (divergence, stats),
+                Err(IntegrationError::StepTooSmall { t_s, .. }) => (
+                    divergence.or(Some(Divergence { t_s, reason: DivergenceReason::StepTooSmall })),
+                    Rk23Stats::default(),
+                ),
+            }
+        }
+        Method::Rk4 { dt_s } => {
+            let mut sim = Simulation::new(model, input.clone());
+            for &t in &times {
+                while sim.t_s() < t - 0.5 * dt_s {
+                    sim.step(dt_s);
+                }
+                if let Some(d) = sim.divergence() {
+                    divergence = Some(d);
+                    break;
+                }
+                if observe(&sim.sample()) == Flow::Stop {
+                    break;
+                }
+            }
+            (divergence, Rk23Stats::default())
+        }
+    }
+}
+
+/// Runs a model offline and collects the samples.
+#[must_use]
+pub fn run<M: LateralModel>(model: &M, input: &InputSpec, options: &RunOptions) -> Trajectory {
+    let mut samples = Vec::new();
+    let (divergence, stats) = run_with(model, input, options, |s| {
+        samples.push(*s);
+        Flow::Continue
+    });
+    Trajectory { samples, divergence, stats }
+}
+
+/// A model, an input and a state, stepped in fixed steps of simulated time by RK4. This is what the live
+/// thread owns; tests step it directly. After a divergence it stops advancing and says when and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation<M = Model> {
+    model: M,
+    input: InputSpec,
+    y: [f64; STATE_LEN],
+    t_s: f64,
+    steps: u64,
+    divergence: Option<Divergence>,
+}
+
+impl<M: LateralModel> Simulation<M> {
+    /// At rest at the origin, t = 0.
+    pub fn new(model: M, input: InputSpec) -> Self {
+        Self { model, input, y: [0.0; STATE_LEN], t_s: 0.0, steps: 0, divergence: None }
+    }
+
+    /// One RK4 step of `dt_s` seconds (nothing after a divergence).
+    pub fn step(&mut self, dt_s: f64) {
+        if self.divergence.is_some() {
+            return;
+        }
+        let (model, input) = (&self.model, &self.input);
+        let mut f = |t: f64, y: &[f64; STATE_LEN]| derivatives(model, &input.at(t), y);
+        let y_new = rk4_step(&mut f, self.t_s, &self.y, dt_s);
+        self.t_s += dt_s;
+        self.steps += 1;
+        if let Some(reason) = divergence_of(&y_new, self.model.speed_mps()) {
+            self.divergence = Some(Divergence { t_s: self.t_s, reason });
+        } else {
+            self.y = y_new;
+        }
+    }
+
+    /// The outputs now.
+    #[must_use]
+    pub fn sample(&self) -> Sample {
+        sample_at(&self.model, &self.input, self.t_s, &self.y)
+    }
+
+    /// Simulated time, s.
+    #[must_use]
+    pub fn t_s(&self) -> f64 {
+        self.t_s
+    }
+
+    /// Steps taken since the start or the last reset.
+    #[must_use]
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The state [v, r, X, Y, ψ].
+    #[must_use]
+    pub fn state(&self) -> [f64; STATE_LEN] {
+        self.y
+    }
+
+    /// Set when the car diverged; the simulation then holds its last finite state.
+    #[must_use]
+    pub fn divergence(&self) -> Option<Divergence> {
+        self.divergence
+    }
+
+    /// The model.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// The input.
+    pub fn input(&self) -> &InputSpec {
+        &self.input
+    }
+
+    /// Replaces the model (new parameters); the state and time carry on.
+    pub fn set_model(&mut self, model: M) {
+        self.model = model;
+    }
+
+    /// Replaces the input; the state and time carry on.
+    pub fn set_input(&mut self, input: InputSpec) {
+        self.input = input;
+    }
+
+    /// Back to rest at the origin, t = 0, divergence cleared.
+    pub fn reset(&mut self) {
+        self.y = [0.0; STATE_LEN];
+        self.t_s = 0.0;
+        self.steps = 0;
+        self.divergence = None;
+    }
+}

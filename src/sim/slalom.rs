@@ -1,0 +1,72 @@
+//! The slalom: cones at a fixed spacing and a sine steer at f = V / (2 · spacing), so the car passes one
+//! cone per half period. The thesis motivates its frequency response with exactly this test (section
+//! 4.5.26).
+//!
+//! Where the cones stand is computed from the car's own path: a sine steer started from rest leaves the
+//! car with a mean heading (the heading is the integral of a yaw rate that starts in phase with the steer),
+//! so the cones are put on the car's mean line over its last whole period, at the path's extremes of
+//! lateral offset from that line, `spacing` apart.
+
+use super::{InputSpec, Method, RunOptions, SteerProfile, SteerShape, run};
+use crate::model::LateralModel;
+
+/// The slalom's steer frequency f = V / (2 · spacing), Hz.
+#[must_use]
+pub fn slalom_frequency_hz(spacing_m: f64, speed_mps: f64) -> f64 {
+    speed_mps / (2.0 * spacing_m)
+}
+
+/// The slalom's sine steer: magnitude `magnitude_rad`, period 2 · spacing / V, from `start_s`.
+#[must_use]
+pub fn slalom_steer(magnitude_rad: f64, spacing_m: f64, speed_mps: f64, start_s: f64) -> SteerProfile {
+    SteerProfile {
+        period_s: 1.0 / slalom_frequency_hz(spacing_m, speed_mps),
+        magnitude_rad,
+        start_s,
+        ..SteerProfile::thesis(SteerShape::Sine)
+    }
+}
+
+/// Cone positions [X, Y] (m) for `count` cones along the path the car takes through `steer`.
+/// Falls back to cones along the X axis when the run diverges before its last period.
+#[must_use]
+pub fn slalom_cones<M: LateralModel>(model: &M, steer: &SteerProfile, spacing_m: f64, count: usize) -> Vec<[f64; 2]> {
+    let period = steer.period_s;
+    #[allow(clippy::cast_precision_loss)]
+    let duration_s = steer.start_s + (count as f64 / 2.0 + 2.0) * period;
+    let options = RunOptions { duration_s, output_step_s: period / 200.0, method: Method::Rk4 { dt_s: 1e-3 } };
+    let path = run(model, &InputSpec::steer(*steer), &options);
+    #[allow(clippy::cast_precision_loss)]
+    let along_x = || (0..count).map(|k| [(k as f64 + 0.5) * spacing_m, 0.0]).collect();
+    let last_period: Vec<_> = path.samples.iter().filter(|s| s.t_s > duration_s - period).collect();
+    if path.divergence.is_some() || last_period.len() < 10 {
+        return along_x();
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let n = last_period.len() as f64;
+    let mean = |f: &dyn Fn(&super::Sample) -> f64| last_period.iter().map(|s| f(s)).sum::<f64>() / n;
+    let (cx, cy) = (mean(&|s| s.x_m), mean(&|s| s.y_m));
+    let heading = mean(&|s| s.psi_rad);
+    let (dy, dx) = heading.sin_cos();
+    // The extreme lateral offset from the mean line in the last period, and its distance along the line.
+    let Some(extreme) =
+        last_period.iter().max_by(|a, b| lateral(a, cx, cy, dx, dy).abs().total_cmp(&lateral(b, cx, cy, dx, dy).abs()))
+    else {
+        return along_x();
+    };
+    let s_extreme = (extreme.x_m - cx) * dx + (extreme.y_m - cy) * dy;
+    // Along-line distance of the start (the origin), then the first cone at or after it.
+    let s_start = -cx * dx - cy * dy;
+    let k0 = ((s_start - s_extreme) / spacing_m).ceil();
+    (0..count)
+        .map(|k| {
+            #[allow(clippy::cast_precision_loss)]
+            let s = s_extreme + (k0 + k as f64) * spacing_m;
+            [cx + s * dx, cy + s * dy]
+        })
+        .collect()
+}
+
+fn lateral(s: &super::Sample, cx: f64, cy: f64, dx: f64, dy: f64) -> f64 {
+    -(s.x_m - cx) * dy + (s.y_m - cy) * dx
+}
