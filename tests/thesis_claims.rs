@@ -2,6 +2,9 @@
 //! the thesis' own (Kiefer 1996, sections 4.5.26, 4.5.27 and 4.6.2), to the digits it prints; where it
 //! rounds, the test says to what.
 
+// A panic in a test is a failed test, not a crashed user session.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use yawlab::analysis::{LinearAnalysis, SpeedFigures, SteadyStateGains, Tf, bode, log_frequencies_hz};
 use yawlab::model::{GRAVITY_MPS2, LinearModel, Model, ModelKind, NonlinearModel, VehicleParams, kmh_to_mps};
 use yawlab::sim::{InputSpec, RunOptions, Sample, SteerProfile, SteerShape, Tolerances, Trajectory, run};

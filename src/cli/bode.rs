@@ -14,7 +14,7 @@ pub struct BodeArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Forward speed, km/h.
-    #[arg(long = "speed", value_name = "KMH")]
+    #[arg(long = "speed", value_name = "KMH", allow_negative_numbers = true)]
     speed_kmh: f64,
     /// Frequencies, Hz, comma-separated (instead of --from/--to/--points).
     #[arg(long = "freq-hz", value_delimiter = ',', value_name = "F,F,…", conflicts_with_all = ["from_hz", "to_hz", "points"])]

@@ -41,19 +41,19 @@ pub struct InputArgs {
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub steer_deg: f64,
     /// Start time t0 of the input, s.
-    #[arg(long = "t0", default_value_t = 0.0)]
+    #[arg(long = "t0", allow_negative_numbers = true, default_value_t = 0.0)]
     pub t0_s: f64,
     /// Ramp time tr, s.
-    #[arg(long = "ramp-s", default_value_t = 0.2)]
+    #[arg(long = "ramp-s", allow_negative_numbers = true, default_value_t = 0.2)]
     pub ramp_s: f64,
     /// Dwell time td of the ramp square, s.
-    #[arg(long = "dwell-s", default_value_t = 1.0)]
+    #[arg(long = "dwell-s", allow_negative_numbers = true, default_value_t = 1.0)]
     pub dwell_s: f64,
     /// Period of the sine steer, s.
-    #[arg(long = "period-s", default_value_t = 1.0)]
+    #[arg(long = "period-s", allow_negative_numbers = true, default_value_t = 1.0)]
     pub period_s: f64,
     /// Cone spacing of the slalom, m.
-    #[arg(long = "cone-spacing-m", default_value_t = 18.0)]
+    #[arg(long = "cone-spacing-m", allow_negative_numbers = true, default_value_t = 18.0)]
     pub cone_spacing_m: f64,
     /// Aerodynamic side force of the aero step, N (positive pushes right).
     #[arg(long = "aero-n", default_value_t = 10_000.0, allow_negative_numbers = true)]

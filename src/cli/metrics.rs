@@ -18,7 +18,7 @@ pub struct MetricsArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Speeds to report at, km/h (repeatable). Default: the thesis' 30, 49.84, 100 and 150.
-    #[arg(long = "speed", value_name = "KMH")]
+    #[arg(long = "speed", value_name = "KMH", allow_negative_numbers = true)]
     speeds_kmh: Vec<f64>,
     /// Print JSON instead of tables.
     #[arg(long)]

@@ -43,22 +43,22 @@ pub struct RunArgs {
     #[arg(long, value_enum, default_value_t = ModelArg::Linear)]
     model: ModelArg,
     /// End time, s.
-    #[arg(long = "duration", default_value_t = 4.0, value_name = "S")]
+    #[arg(long = "duration", default_value_t = 4.0, value_name = "S", allow_negative_numbers = true)]
     duration_s: f64,
     /// Output spacing, s.
-    #[arg(long = "output-step", default_value_t = 0.01, value_name = "S")]
+    #[arg(long = "output-step", default_value_t = 0.01, value_name = "S", allow_negative_numbers = true)]
     output_step_s: f64,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = MethodArg::Rk23)]
     method: MethodArg,
     /// Relative tolerance of rk23 (the thesis used 1e-5).
-    #[arg(long, default_value_t = 1e-5)]
+    #[arg(long, default_value_t = 1e-5, allow_negative_numbers = true)]
     rtol: f64,
     /// Absolute tolerance of rk23, in each state's SI unit.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = 1e-8, allow_negative_numbers = true)]
     atol: f64,
     /// Step of rk4, s.
-    #[arg(long = "dt", default_value_t = 1e-3, value_name = "S")]
+    #[arg(long = "dt", default_value_t = 1e-3, value_name = "S", allow_negative_numbers = true)]
     dt_s: f64,
 }
 
@@ -89,7 +89,7 @@ pub struct SimulateArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Forward speed, km/h.
-    #[arg(long = "speed", value_name = "KMH")]
+    #[arg(long = "speed", value_name = "KMH", allow_negative_numbers = true)]
     speed_kmh: f64,
     #[command(flatten)]
     input: InputArgs,

@@ -1,0 +1,313 @@
+//! The command line, run as a user runs it: its output parses and agrees with the library; bad input gets
+//! a clear error on stderr and a non-zero exit, never a panic. Files and presets are validated.
+
+// A panic in a test is a failed test, not a crashed user session.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::process::{Command, Output};
+
+use yawlab::analysis::{HandlingFigures, LinearAnalysis, SpeedFigures, SteadyStateGains, Tf, bode_all};
+use yawlab::model::{Model, ModelKind, VehicleParams, kmh_to_mps};
+use yawlab::sim::{InputSpec, RunOptions, SteerHistory, SteerProfile, SteerShape, run};
+
+fn yawlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_yawlab")).args(args).output().expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = yawlab(args);
+    assert!(out.status.success(), "yawlab {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn fails(args: &[&str]) -> String {
+    let out = yawlab(args);
+    assert!(!out.status.success(), "yawlab {args:?} should fail");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(!err.contains("panicked"), "yawlab {args:?} panicked: {err}");
+    err
+}
+
+fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(str::to_owned).collect();
+    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
+    (header, rows)
+}
+
+#[test]
+fn metrics_json_has_self_describing_keys_and_agrees_with_the_library() {
+    let text = ok(&["metrics", "--speed", "100", "--speed", "150", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let h = HandlingFigures::of(&VehicleParams::thesis_sedan());
+    let handling = &v["handling"];
+    assert_eq!(
+        handling["understeer_gradient_deg_per_g"].as_f64().unwrap(),
+        h.understeer_gradient_rad_per_g.to_degrees()
+    );
+    assert_eq!(handling["tangent_speed_kmh"].as_f64().unwrap(), h.tangent_speed_mps.unwrap() * 3.6);
+    assert_eq!(handling["character"], "understeer");
+    // Absent, not NaN or null: the sedan understeers, so it has no critical speed.
+    assert!(handling.get("critical_speed_kmh").is_none());
+    assert!(handling["characteristic_speed_kmh"].as_f64().unwrap() > 500.0);
+    let s100 = &v["speeds"][0];
+    assert_eq!(s100["speed_kmh"], 100.0);
+    let an = LinearAnalysis::new(&VehicleParams::thesis_sedan()).unwrap();
+    let f = SpeedFigures::of(&an);
+    assert_eq!(
+        s100["natural_frequency_hz"].as_f64().unwrap(),
+        f.natural_frequency_radps.unwrap() / std::f64::consts::TAU
+    );
+    assert_eq!(s100["damping_ratio"].as_f64().unwrap(), f.damping_ratio.unwrap());
+    assert_eq!(s100["poles"].as_array().unwrap().len(), 2);
+    assert_eq!(s100["zeros"]["r_slope"].as_array().unwrap().len(), 0);
+    let g = SteadyStateGains::of(&an);
+    let ay = s100["steady_state"]["steer"]["lateral_accel_g_per_deg"].as_f64().unwrap();
+    assert!((ay - g.steer.lateral_accel_g.unwrap() * 1f64.to_radians()).abs() < 1e-15);
+    assert!(s100["steady_state"]["aero"]["yaw_rate_degps_per_n"].as_f64().unwrap() < 0.0);
+    // The table for people names the character and the thesis' four speeds by default.
+    let table = ok(&["metrics"]);
+    assert!(table.contains("understeer") && table.contains("49.84") && table.contains("150.00"));
+}
+
+#[test]
+fn metrics_of_the_oversteer_preset_reports_a_critical_speed_and_instability() {
+    let v: serde_json::Value =
+        serde_json::from_str(&ok(&["metrics", "--preset", "oversteer-sedan", "--speed", "200", "--json"])).unwrap();
+    assert_eq!(v["handling"]["character"], "oversteer");
+    assert!((v["handling"]["critical_speed_kmh"].as_f64().unwrap() - 143.3).abs() < 0.05);
+    assert!(v["handling"].get("characteristic_speed_kmh").is_none());
+    let s = &v["speeds"][0];
+    assert_eq!(s["stable"], false);
+    assert!(s.get("natural_frequency_hz").is_none(), "no ωn where d0 < 0");
+    assert!(s["poles"].as_array().unwrap().iter().any(|p| p["re_radps"].as_f64().unwrap() > 0.0));
+}
+
+#[test]
+fn bode_csv_has_the_documented_columns_and_the_library_values() {
+    let (header, rows) = csv(&ok(&["bode", "--speed", "100", "--freq-hz", "0.1,1,2,10", "--csv", "-"]));
+    let mut expected = vec!["freq_hz".to_owned()];
+    for tf in ["beta_delta", "beta_aero", "beta_slope", "r_delta", "r_aero", "r_slope"] {
+        expected.push(format!("{tf}_gain"));
+        expected.push(format!("{tf}_phase_deg"));
+    }
+    assert_eq!(header, expected);
+    let an = LinearAnalysis::new(&VehicleParams::thesis_sedan()).unwrap();
+    let lib = bode_all(&an, &Tf::SIX, &[0.1, 1.0, 2.0, 10.0]);
+    for (i, row) in rows.iter().enumerate() {
+        for (k, curve) in lib.iter().enumerate() {
+            assert_eq!(row[1 + 2 * k], curve[i].gain);
+            assert_eq!(row[2 + 2 * k], curve[i].phase_deg);
+        }
+    }
+    let (_, rows) =
+        csv(&ok(&["bode", "--speed", "49.84", "--from", "0.1", "--to", "100", "--points", "7", "--csv", "-"]));
+    assert_eq!(rows.len(), 7);
+    assert!((rows[6][0] - 100.0).abs() < 1e-9);
+    let json: serde_json::Value =
+        serde_json::from_str(&ok(&["bode", "--speed", "30", "--points", "3", "--json"])).unwrap();
+    assert_eq!(json["rows"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn simulate_csv_agrees_with_the_library_run() {
+    let (header, rows) = csv(&ok(&[
+        "simulate",
+        "--speed",
+        "150",
+        "--input",
+        "ramp-square",
+        "--model",
+        "nonlinear",
+        "--duration",
+        "2",
+        "--output-step",
+        "0.05",
+        "--csv",
+        "-",
+    ]));
+    let cols = [
+        "t_s",
+        "steer_deg",
+        "v_mps",
+        "r_radps",
+        "beta_deg",
+        "alpha_f_deg",
+        "alpha_r_deg",
+        "fy_f_n",
+        "fy_r_n",
+        "ay_g",
+        "x_m",
+        "y_m",
+        "psi_deg",
+    ];
+    assert_eq!(header, cols);
+    let model =
+        Model::new(ModelKind::Nonlinear, &VehicleParams::thesis_sedan().with_speed_mps(kmh_to_mps(150.0))).unwrap();
+    let lib = run(
+        &model,
+        &InputSpec::steer(SteerProfile::thesis(SteerShape::RampSquare)),
+        &RunOptions { duration_s: 2.0, output_step_s: 0.05, ..RunOptions::default() },
+    );
+    assert_eq!(rows.len(), lib.samples.len());
+    for (row, s) in rows.iter().zip(&lib.samples) {
+        assert_eq!(row[0], s.t_s);
+        assert_eq!(row[3], s.r_radps);
+        assert_eq!(row[4], s.beta_rad.to_degrees());
+        assert_eq!(row[11], s.y_m);
+    }
+    // A right turn: positive steer, positive yaw rate, the car ends up to the right (y > 0).
+    let last = rows.last().unwrap();
+    assert!(last[3] > 0.0 && last[11] > 0.0 && last[12] > 0.0);
+}
+
+#[test]
+fn simulate_sums_inputs_and_reads_a_steer_history() {
+    let dir = std::env::temp_dir().join(format!("yawlab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("steer.csv");
+    std::fs::write(&path, "t_s,steer_deg\n0,0\n0.2,1\n1.2,1\n1.4,0\n").unwrap();
+    let p = path.to_str().unwrap();
+    // The measured history equals the thesis' ramp square sampled at its corners.
+    let (_, from_csv) =
+        csv(&ok(&["simulate", "--speed", "100", "--input", "csv", "--steer-csv", p, "--duration", "3", "--csv", "-"]));
+    let (_, ramp) =
+        csv(&ok(&["simulate", "--speed", "100", "--input", "ramp-square", "--duration", "3", "--csv", "-"]));
+    for (a, b) in from_csv.iter().zip(&ramp) {
+        assert!((a[1] - b[1]).abs() < 1e-12, "steer at {}", a[0]);
+        assert!((a[3] - b[3]).abs() < 1e-6, "r at {}", a[0]);
+    }
+    // Sum: steer plus a crosswind differs from steer alone.
+    let (_, both) = csv(&ok(&[
+        "simulate",
+        "--speed",
+        "100",
+        "--input",
+        "ramp-square",
+        "--input",
+        "aero-step",
+        "--duration",
+        "3",
+        "--csv",
+        "-",
+    ]));
+    assert!((both.last().unwrap()[3] - ramp.last().unwrap()[3]).abs() > 1e-3);
+    // Bad rows name the file, line and field.
+    std::fs::write(&path, "t_s,steer_deg\n0,0\n0.1,abc\n").unwrap();
+    let err = fails(&["simulate", "--speed", "100", "--input", "csv", "--steer-csv", p]);
+    assert!(err.contains("steer.csv:3") && err.contains("steer_deg") && err.contains("abc"), "{err}");
+    std::fs::write(&path, "t_s,steer_deg\n0,0\n0.5,1\n0.4,1\n").unwrap();
+    let err = fails(&["simulate", "--speed", "100", "--input", "csv", "--steer-csv", p]);
+    assert!(err.contains(":4") && err.contains("t_s"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn sweep_gives_a_row_per_speed() {
+    let text = ok(&["sweep", "--input", "step", "--model", "nonlinear", "--speeds", "30:150:5", "--csv", "-"]);
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    // Empty cells are values that do not exist (no divergence here).
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|c| if c.is_empty() { f64::NAN } else { c.parse().unwrap() }).collect())
+        .collect();
+    let diverged = header.iter().position(|h| *h == "diverged_at_s").unwrap();
+    assert!(rows.iter().all(|r| r[diverged].is_nan()));
+    assert_eq!(header[0], "speed_kmh");
+    assert_eq!(rows.len(), 5);
+    let speeds: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    assert_eq!(speeds, vec![30.0, 60.0, 90.0, 120.0, 150.0]);
+    // Final lateral acceleration grows with speed; at 150 km/h it is the thesis' 0.95 g (4 s run).
+    let ay = header.iter().position(|h| *h == "final_ay_g").unwrap();
+    assert!(rows.windows(2).all(|w| w[1][ay] > w[0][ay]));
+    assert!((rows[4][ay] - 0.95).abs() < 0.01);
+}
+
+#[test]
+fn bad_input_is_named_with_its_value_and_range() {
+    let err = fails(&["bode", "--speed", "0.5"]);
+    assert!(err.contains("speed_mps") && err.contains("1 km/h"), "{err}");
+    let err = fails(&["metrics", "--preset", "no-such-car"]);
+    assert!(err.contains("no-such-car") && err.contains("thesis-sedan"), "{err}");
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--rtol", "-1"]);
+    assert!(err.contains("--rtol") && err.contains("-1"), "{err}");
+    let err = fails(&["sweep", "--input", "step", "--speeds", "30:150"]);
+    assert!(err.contains("FROM:TO:N"), "{err}");
+    let err = fails(&["bode", "--speed", "100", "--freq-hz", "0,1"]);
+    assert!(err.contains("--freq-hz 0"), "{err}");
+}
+
+#[test]
+fn vehicle_files_are_read_validated_and_their_errors_located() {
+    let dir = std::env::temp_dir().join(format!("yawlab-veh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("car.toml");
+    let p = path.to_str().unwrap();
+    // A round trip through the file form is exact enough to give the same figures.
+    std::fs::write(&path, VehicleParams::thesis_sedan().to_toml_string()).unwrap();
+    let back = VehicleParams::from_toml_str(&std::fs::read_to_string(&path).unwrap(), p).unwrap();
+    let orig = VehicleParams::thesis_sedan();
+    assert!((back.front_cornering_stiffness_n_per_rad / orig.front_cornering_stiffness_n_per_rad - 1.0).abs() < 1e-12);
+    assert!((back.speed_mps - orig.speed_mps).abs() < 1e-12);
+    assert!(ok(&["metrics", "--vehicle", p]).contains("49.84"));
+    // Unknown key: named with its line.
+    std::fs::write(&path, "mass_kg = 1500.0\nwheel_base = 2.5\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("car.toml:2") && err.contains("wheel_base"), "{err}");
+    // Out of range: field, value, allowed range.
+    std::fs::write(&path, "mass_kg = -3\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("mass_kg") && err.contains("-3") && err.contains("> 0"), "{err}");
+    std::fs::write(&path, "front_weight_fraction = 1.2\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("front_weight_fraction") && err.contains("(0, 1)"), "{err}");
+    std::fs::write(&path, "rear_cornering_stiffness_n_per_deg = 900\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("rear_cornering_stiffness") && err.contains("< 0"), "{err}");
+    std::fs::write(
+        &path,
+        "front_cornering_stiffness_n_per_deg = -1000\nfront_cornering_stiffness_n_per_rad = -50000\n",
+    )
+    .unwrap();
+    assert!(fails(&["metrics", "--vehicle", p]).contains("not both"));
+    std::fs::write(&path, "mass_kg = nan\n").unwrap();
+    assert!(fails(&["metrics", "--vehicle", p]).contains("mass_kg"));
+    std::fs::write(&path, "mass_kg = \n").unwrap();
+    assert!(fails(&["metrics", "--vehicle", p]).contains("car.toml:1"));
+    std::fs::remove_dir_all(&dir).ok();
+    // Every shipped preset loads and validates.
+    for name in yawlab::model::preset_names() {
+        yawlab::model::preset(name).unwrap();
+    }
+    // The shipped thesis preset is the thesis car.
+    let preset = yawlab::model::preset("thesis-sedan").unwrap();
+    assert!((preset.front_cornering_stiffness_n_per_rad - orig.front_cornering_stiffness_n_per_rad).abs() < 1e-9);
+}
+
+#[test]
+fn steer_history_interpolates_linearly_and_holds_its_ends() {
+    let h = SteerHistory::from_csv_str("# measured\nt_s,steer_rad\n0,0\n1,0.1\n2,-0.1\n", "m.csv").unwrap();
+    assert_eq!(h.at(-1.0), 0.0);
+    assert!((h.at(0.5) - 0.05).abs() < 1e-15);
+    assert!((h.at(1.5) - 0.0).abs() < 1e-15);
+    assert_eq!(h.at(5.0), -0.1);
+    assert!(SteerHistory::from_csv_str("t_s,steer\n0,0\n", "m.csv").unwrap_err().to_string().contains("steer_deg"));
+    // Without a header, degrees (as the thesis gives steer).
+    let h = SteerHistory::from_csv_str("0,0\n1,2\n", "m.csv").unwrap();
+    assert!((h.at(1.0) - 2f64.to_radians()).abs() < 1e-15);
+}
+
+#[test]
+fn steer_profiles_follow_steer_angle_m() {
+    // SteerAngle.m (appendix C.4), thesis defaults: 1°, t0 0, tr 0.2, td 1.0, ts 1.
+    let d0 = 1f64.to_radians();
+    let rs = SteerProfile::thesis(SteerShape::RampSquare);
+    for (t, want) in [(-0.1, 0.0), (0.1, 0.5 * d0), (0.2, d0), (1.0, d0), (1.3, 0.5 * d0), (1.4, 0.0), (3.0, 0.0)] {
+        assert!((rs.at(t) - want).abs() < 1e-15, "ramp square at {t}");
+    }
+    let sine = SteerProfile::thesis(SteerShape::Sine);
+    assert!((sine.at(0.25) - d0).abs() < 1e-15 && sine.at(-0.5) == 0.0);
+    assert_eq!(SteerProfile::thesis(SteerShape::Step).at(0.0), d0);
+    assert!((SteerProfile::thesis(SteerShape::RampStep).at(0.05) - 0.25 * d0).abs() < 1e-15);
+}
