@@ -1,10 +1,53 @@
-//! Criterion benchmarks of what users wait for (filled in with the core).
+//! Benchmarks of what users wait for: a whole manoeuvre (the thesis' non-linear ramp square at 150 km/h,
+//! and the linear step at 100 km/h), one RK4 step of each model (the live thread's unit of work), and the
+//! Bode data of the six transfer functions at 1000 frequencies. `benches/compare.sh` runs these beside
+//! `benches/scipy_baseline.py` (the same work in numpy/scipy) and prints the ratios.
 #![allow(missing_docs)]
-use criterion::{Criterion, criterion_group, criterion_main};
 
-fn placeholder(c: &mut Criterion) {
-    c.bench_function("noop", |b| b.iter(|| 1 + 1));
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use yawlab::analysis::{LinearAnalysis, Tf, bode_all, log_frequencies_hz};
+use yawlab::model::{LinearModel, NonlinearModel, VehicleParams, kmh_to_mps};
+use yawlab::sim::{InputSpec, Method, RunOptions, Simulation, SteerProfile, SteerShape, Tolerances, run};
+
+fn sedan_at(kmh: f64) -> VehicleParams {
+    VehicleParams::thesis_sedan().with_speed_mps(kmh_to_mps(kmh))
 }
 
-criterion_group!(benches, placeholder);
+fn thesis_run() -> RunOptions {
+    // The thesis' ode23 at 1e-5, 0-4 s; output every 10 ms (401 samples, as the scipy baseline's t_eval).
+    RunOptions { duration_s: 4.0, output_step_s: 0.01, method: Method::Rk23(Tolerances { rtol: 1e-5, atol: 1e-8 }) }
+}
+
+fn manoeuvres(c: &mut Criterion) {
+    let nl = NonlinearModel::new(&sedan_at(150.0)).unwrap();
+    let ramp_square = InputSpec::steer(SteerProfile::thesis(SteerShape::RampSquare));
+    c.bench_function("manoeuvre/nonlinear_ramp_square_150kmh_rk23_1e-5", |b| {
+        b.iter(|| run(black_box(&nl), black_box(&ramp_square), &thesis_run()));
+    });
+    let lin = LinearModel::new(&sedan_at(100.0)).unwrap();
+    let step = InputSpec::steer(SteerProfile::thesis(SteerShape::Step));
+    c.bench_function("manoeuvre/linear_step_100kmh_rk23_1e-5", |b| {
+        b.iter(|| run(black_box(&lin), black_box(&step), &thesis_run()));
+    });
+}
+
+fn rk4_steps(c: &mut Criterion) {
+    let input = InputSpec::steer(SteerProfile::thesis(SteerShape::Sine));
+    let mut lin = Simulation::new(LinearModel::new(&sedan_at(100.0)).unwrap(), input.clone());
+    c.bench_function("rk4_step/linear", |b| b.iter(|| lin.step(black_box(1e-3))));
+    let mut nl = Simulation::new(NonlinearModel::new(&sedan_at(100.0)).unwrap(), input);
+    c.bench_function("rk4_step/nonlinear", |b| b.iter(|| nl.step(black_box(1e-3))));
+}
+
+fn bode(c: &mut Criterion) {
+    let analysis = LinearAnalysis::new(&sedan_at(100.0)).unwrap();
+    let freqs = log_frequencies_hz(0.1, 100.0, 1000);
+    c.bench_function("bode/six_tfs_1000_freqs", |b| {
+        b.iter(|| bode_all(black_box(&analysis), &Tf::SIX, black_box(&freqs)))
+    });
+}
+
+criterion_group!(benches, manoeuvres, rk4_steps, bode);
 criterion_main!(benches);

@@ -1,14 +1,18 @@
 //! Frequency response (Bode) of the transfer functions: gain and phase at any frequencies.
 //!
-//! The phase is continuous across the band, with no ±360° jumps: it is the sum of the angles of the
-//! factors (jω − zᵢ) minus those of (jω − pᵢ), each on a branch chosen so it cannot jump as ω grows. It is
-//! then shifted by a whole number of turns so that its low-frequency limit is the angle of the steady-state
+//! Every polynomial here has degree ≤ 2, so on s = jω its imaginary part is c1·ω alone: its sign never
+//! changes for ω > 0, and atan2(c1 ω, c0 − c2 ω²) is a continuous angle with no branch to cross. The
+//! phase, arg N − arg D, is therefore continuous across the band, with no ±360° jumps and no unwrapping.
+//! It is then shifted by whole turns so that its low-frequency limit is the angle of the steady-state
 //! gain: 0° for a positive gain, +180° for a negative one (so β/δ starts at 180° above the tangent speed,
 //! as the thesis' Figure 4.7 shows), ±90° per zero or pole at the origin.
+//!
+//! Speed: the shared denominator is evaluated once per frequency, and the angles use [`fast_atan2`],
+//! a branch-free atan2 accurate to a couple of ulps, so the loops vectorise.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, FRAC_PI_8, PI, TAU};
 
-use super::{Complex, LinearAnalysis, Tf, TransferFunction};
+use super::{LinearAnalysis, Poly, Tf, TransferFunction};
 
 /// Gain and phase at one frequency.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,94 +25,138 @@ pub struct BodePoint {
     pub phase_deg: f64,
 }
 
-/// The angle of (jω − z) on a branch that is continuous in ω ≥ 0 for a fixed root z: (−π/2, π/2] when
-/// z lies in the closed left half-plane, [0, 2π) when it lies in the right.
+/// tan(π/16) and tan(3π/16): the edges of the three reduction intervals of [`fast_atan2`].
+const TAN_PI_16: f64 = 0.198_912_367_379_658_02;
+const TAN_3PI_16: f64 = 0.668_178_637_919_298_9;
+/// tan(π/8), the centre of the middle interval.
+const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
+
+/// atan2(y, x) in double precision, written without branches (selects only) so that loops over it
+/// vectorise. The octant is reduced to t ∈ [0, 1]; then atan t = atan c + atan((t − c)/(1 + c t)) with
+/// c = 0, tan(π/8) or 1 brings the argument to |u| ≤ tan(π/16), where the Taylor series
+/// atan u = Σ (−1)ᵏ u²ᵏ⁺¹/(2k+1) is summed to k = 11 (the first omitted term is below 10⁻¹⁸ relative).
+/// Agrees with the platform's `f64::atan2` to a few ulps (tested); signed zeros as `atan2`.
+#[must_use]
 #[inline]
-fn factor_angle(omega: f64, z: Complex) -> f64 {
-    let (re, im) = (-z.re, omega - z.im);
-    let angle = im.atan2(re);
-    if re < 0.0 && angle < 0.0 { angle + TAU } else { angle }
+pub fn fast_atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let num = if swap { ax } else { ay };
+    let den = if swap { ay } else { ax };
+    let t = if den == 0.0 { 0.0 } else { num / den };
+    let (c, base) = if t > TAN_3PI_16 {
+        (1.0, FRAC_PI_4)
+    } else if t > TAN_PI_16 {
+        (TAN_PI_8, FRAC_PI_8)
+    } else {
+        (0.0, 0.0)
+    };
+    let u = (t - c) / (1.0 + c * t);
+    let z = u * u;
+    let mut p = -1.0 / 23.0;
+    p = p * z + 1.0 / 21.0;
+    p = p * z - 1.0 / 19.0;
+    p = p * z + 1.0 / 17.0;
+    p = p * z - 1.0 / 15.0;
+    p = p * z + 1.0 / 13.0;
+    p = p * z - 1.0 / 11.0;
+    p = p * z + 1.0 / 9.0;
+    p = p * z - 1.0 / 7.0;
+    p = p * z + 1.0 / 5.0;
+    p = p * z - 1.0 / 3.0;
+    let mut r = base + (u + u * z * p);
+    r = if swap { FRAC_PI_2 - r } else { r };
+    r = if x.is_sign_negative() { PI - r } else { r };
+    r.copysign(y)
 }
 
-/// The factor's angle as ω → 0⁺ (π/2 for a root at the origin).
-fn factor_angle_at_zero(z: Complex) -> f64 {
-    if z.re == 0.0 && z.im == 0.0 { FRAC_PI_2 } else { factor_angle(0.0, z) }
+/// arg P(jω) for a polynomial of degree ≤ 2: continuous in ω > 0 whenever c1 ≠ 0.
+#[inline]
+fn arg_jw(c: &[f64; 3], omega: f64) -> f64 {
+    fast_atan2(c[1] * omega, c[0] - c[2] * omega * omega)
 }
 
-/// A transfer function prepared for fast repeated evaluation of its phase.
-struct PhaseFactors {
-    roots: Vec<Complex>,
-    /// π when the leading coefficient is negative.
-    lead: f64,
-}
-
-impl PhaseFactors {
-    fn new(roots: Vec<Complex>, leading: f64) -> Self {
-        Self { roots, lead: if leading < 0.0 { PI } else { 0.0 } }
+/// lim ω→0⁺ of [`arg_jw`]: 0 for c0 > 0, ±π for c0 < 0 (the sign of c1 picks which), ±π/2 for a root
+/// at the origin.
+fn arg_at_zero(c: &[f64; 3]) -> f64 {
+    let side = |x: f64| if x < 0.0 { -1.0 } else { 1.0 };
+    if c[0] > 0.0 {
+        0.0
+    } else if c[0] < 0.0 {
+        side(c[1]) * PI
+    } else if c[1] != 0.0 {
+        side(c[1]) * FRAC_PI_2
+    } else if c[2] < 0.0 {
+        0.0
+    } else {
+        PI
     }
-
-    #[inline]
-    fn angle(&self, omega: f64) -> f64 {
-        self.lead + self.roots.iter().map(|&z| factor_angle(omega, z)).sum::<f64>()
-    }
-
-    fn angle_at_zero(&self) -> f64 {
-        self.lead + self.roots.iter().map(|&z| factor_angle_at_zero(z)).sum::<f64>()
-    }
 }
 
-/// The whole turns to add so the low-frequency limit lies in (−180°, 180°]. That limit is a multiple of
-/// 90° in exact arithmetic; it is rounded to one first so that rounding error cannot flip +180° to −180°.
+/// The whole turns to add so the low-frequency limit lies in (−180°, 180°]. The limit is a multiple of
+/// 90° in exact arithmetic; it is rounded to one first so that rounding cannot flip +180° to −180°.
 fn turn_offset(angle_at_zero: f64) -> f64 {
     let exact = (angle_at_zero / FRAC_PI_2).round() * FRAC_PI_2;
     -TAU * ((exact - PI) / TAU).ceil()
 }
 
-/// Bode points of one transfer function at the given frequencies (Hz, ascending or not).
+/// The constant part of a transfer function's phase: the offset that normalises its low-frequency limit.
+fn phase_offset(num: &Poly, den: &Poly) -> f64 {
+    turn_offset(arg_at_zero(&num.coeffs) - arg_at_zero(&den.coeffs))
+}
+
+/// Bode points of one transfer function at the given frequencies (Hz, > 0, in any order).
 #[must_use]
 pub fn bode(tf: &TransferFunction, freqs_hz: &[f64]) -> Vec<BodePoint> {
-    let den = PhaseFactors::new(tf.poles(), tf.den.leading());
-    let num = PhaseFactors::new(tf.zeros(), tf.num.leading());
-    let offset = turn_offset(num.angle_at_zero() - den.angle_at_zero());
+    let offset = phase_offset(&tf.num, &tf.den);
+    let (n, d) = (&tf.num.coeffs, &tf.den.coeffs);
     freqs_hz
         .iter()
         .map(|&freq_hz| {
             let omega = TAU * freq_hz;
-            let gain = tf.num.eval_jw(omega).norm() / tf.den.eval_jw(omega).norm();
-            let phase = num.angle(omega) - den.angle(omega) + offset;
+            let gain = (norm_sqr_jw(n, omega) / norm_sqr_jw(d, omega)).sqrt();
+            let phase = arg_jw(n, omega) - arg_jw(d, omega) + offset;
             BodePoint { freq_hz, gain, phase_deg: phase.to_degrees() }
         })
         .collect()
 }
 
-/// Bode points of several transfer functions of one model at the same frequencies, sharing the work on
-/// the common denominator. Returns one vector per entry of `tfs`, in order.
+#[inline]
+fn norm_sqr_jw(c: &[f64; 3], omega: f64) -> f64 {
+    let re = c[0] - c[2] * omega * omega;
+    let im = c[1] * omega;
+    re * re + im * im
+}
+
+/// Bode points of several transfer functions of one model at the same frequencies, evaluating their
+/// common denominator once per frequency. Returns one vector per entry of `tfs`, in order.
 #[must_use]
 pub fn bode_all(analysis: &LinearAnalysis, tfs: &[Tf], freqs_hz: &[f64]) -> Vec<Vec<BodePoint>> {
-    let den_poly = analysis.characteristic_polynomial();
-    let den = PhaseFactors::new(den_poly.roots(), den_poly.leading());
-    let den_at_zero = den.angle_at_zero();
-    let nums: Vec<_> = tfs
-        .iter()
+    let den = analysis.characteristic_polynomial();
+    let d = &den.coeffs;
+    let omegas: Vec<f64> = freqs_hz.iter().map(|f| TAU * f).collect();
+    let den_arg: Vec<f64> = omegas.iter().map(|&w| arg_jw(d, w)).collect();
+    let den_norm_sqr: Vec<f64> = omegas.iter().map(|&w| norm_sqr_jw(d, w)).collect();
+    let (mut gain, mut phase) = (vec![0.0; omegas.len()], vec![0.0; omegas.len()]);
+    tfs.iter()
         .map(|&tf| {
-            let poly = analysis.numerator(tf);
-            let factors = PhaseFactors::new(poly.roots(), poly.leading());
-            let offset = turn_offset(factors.angle_at_zero() - den_at_zero);
-            (poly, factors, offset)
+            let num = analysis.numerator(tf);
+            let n = &num.coeffs;
+            let offset = phase_offset(&num, &den);
+            let n = *n;
+            for (((g, p), &w), (&da, &dn)) in
+                gain.iter_mut().zip(phase.iter_mut()).zip(&omegas).zip(den_arg.iter().zip(&den_norm_sqr))
+            {
+                *g = (norm_sqr_jw(&n, w) / dn).sqrt();
+                *p = (arg_jw(&n, w) - da + offset).to_degrees();
+            }
+            freqs_hz
+                .iter()
+                .zip(gain.iter().zip(&phase))
+                .map(|(&freq_hz, (&gain, &phase_deg))| BodePoint { freq_hz, gain, phase_deg })
+                .collect()
         })
-        .collect();
-    let mut out: Vec<Vec<BodePoint>> = tfs.iter().map(|_| Vec::with_capacity(freqs_hz.len())).collect();
-    for &freq_hz in freqs_hz {
-        let omega = TAU * freq_hz;
-        let den_norm = den_poly.eval_jw(omega).norm();
-        let den_angle = den.angle(omega);
-        for ((poly, factors, offset), points) in nums.iter().zip(out.iter_mut()) {
-            let gain = poly.eval_jw(omega).norm() / den_norm;
-            let phase = factors.angle(omega) - den_angle + offset;
-            points.push(BodePoint { freq_hz, gain, phase_deg: phase.to_degrees() });
-        }
-    }
-    out
+        .collect()
 }
 
 /// `n` frequencies spaced evenly in log10 from `from_hz` to `to_hz` inclusive (MATLAB's logspace).
@@ -123,6 +171,37 @@ pub fn log_frequencies_hz(from_hz: f64, to_hz: f64, n: usize) -> Vec<f64> {
             let step = (hi - lo) / (n - 1) as f64;
             #[allow(clippy::cast_precision_loss)]
             (0..n).map(|i| 10f64.powf(lo + step * i as f64)).collect()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fast_atan2;
+
+    /// Against the platform's atan2 over every octant, tiny and huge ratios, and signed zeros.
+    #[test]
+    fn fast_atan2_agrees_with_libm_to_a_few_ulps() {
+        let mut worst = 0.0f64;
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            #[allow(clippy::cast_precision_loss)]
+            let unit = (state >> 11) as f64 / (1u64 << 53) as f64;
+            unit
+        };
+        for i in 0..200_000 {
+            let scale = 10f64.powi(i % 13 - 6);
+            let (y, x) = ((next() - 0.5) * scale, (next() - 0.5) * 10f64.powi((i / 13) % 9 - 4));
+            let (a, b) = (fast_atan2(y, x), y.atan2(x));
+            let ulp = b.abs().max(f64::MIN_POSITIVE) * f64::EPSILON;
+            worst = worst.max((a - b).abs() / ulp);
+        }
+        assert!(worst <= 4.0, "worst error {worst} ulp");
+        for (y, x) in [(0.0, 1.0), (0.0, -1.0), (-0.0, -1.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 0.0), (1.0, 1.0)] {
+            assert_eq!(fast_atan2(y, x), y.atan2(x), "atan2({y}, {x})");
         }
     }
 }
