@@ -1,0 +1,1 @@
+//! placeholder (top-down view, next commit)
