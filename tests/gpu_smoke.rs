@@ -166,3 +166,212 @@ fn egui_frame_renders_offscreen() {
         "no text drawn ({text_pixels} pixels differ from the fill)"
     );
 }
+
+// ---------------------------------------------------------------------------------------------
+// The top-down view
+
+use yawlab::render::top_down::{
+    self, AxleArrows, Camera, CarDrawing, TopDownScene, Trail, world_to_screen_px,
+};
+
+fn car_at(x_m: f64, y_m: f64, psi_deg: f64, colour: [f32; 4]) -> CarDrawing {
+    CarDrawing {
+        x_m,
+        y_m,
+        psi_rad: psi_deg.to_radians(),
+        steer_rad: 0.0,
+        a_m: 1.2,
+        b_m: 1.4,
+        track_m: 1.5,
+        colour,
+        front: AxleArrows::default(),
+        rear: AxleArrows::default(),
+    }
+}
+
+fn rgba8(c: [f32; 4]) -> [u8; 4] {
+    c.map(|v| (v * 255.0).round() as u8)
+}
+
+fn is_colour(pixel: [u8; 4], colour: [u8; 4]) -> bool {
+    pixel.iter().zip(colour).all(|(&p, c)| p.abs_diff(c) <= 2)
+}
+
+fn full_viewport(image: &RgbaImage) -> egui::Rect {
+    egui::Rect::from_min_size(
+        egui::Pos2::ZERO,
+        egui::vec2(image.width as f32, image.height as f32),
+    )
+}
+
+/// Pixels from `start` along the screen direction `dir` (unit, y down) until the ground shows.
+fn reach_px(image: &RgbaImage, start: egui::Pos2, dir: egui::Vec2) -> f32 {
+    let ground = rgba8(top_down::palette::GROUND);
+    let mut t = 0.0;
+    loop {
+        let p = start + dir * t;
+        let Some(pixel) = image.pixel(p.x as u32, p.y as u32) else {
+            return t;
+        };
+        if is_colour(pixel, ground) || t > 1000.0 {
+            return t;
+        }
+        t += 0.25;
+    }
+}
+
+fn save(image: &RgbaImage, name: &str) {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    if let Err(e) = image.write_png(&path) {
+        panic!("{e}");
+    }
+    println!("wrote {}", path.display());
+}
+
+#[test]
+fn top_down_car_is_where_the_camera_says_and_turns_right() {
+    let Some((device, queue)) =
+        device_or_skip("top_down_car_is_where_the_camera_says_and_turns_right")
+    else {
+        return;
+    };
+    // Far from the origin, to show that f64 positions survive the trip to f32.
+    let centre = [12_000.0, -7_500.0];
+    let colour = top_down::LINEAR_MODEL_COLOUR;
+    let car = car_at(centre[0] + 1.0, centre[1] - 2.0, 30.0, colour);
+    let scene = TopDownScene {
+        camera: Camera {
+            center_m: centre,
+            metres_per_px: 0.02,
+        },
+        cars: vec![car],
+        ..Default::default()
+    };
+    let image = top_down::render_scene_offscreen(&device, &queue, &scene, 400, 300).unwrap();
+    save(&image, "top_down_one_car.png");
+    let viewport = full_viewport(&image);
+    let m_per_px = scene.camera.metres_per_px as f32;
+
+    // The centre of gravity shows the body colour, where world_to_screen_px puts it.
+    let cg = world_to_screen_px(&scene.camera, viewport, [car.x_m, car.y_m]);
+    assert_eq!(
+        cg,
+        egui::pos2(100.0, 100.0),
+        "car 2 m left, 1 m up of centre at 50 px/m"
+    );
+    let body = rgba8(colour);
+    let pixel = image.pixel(cg.x as u32, cg.y as u32).unwrap();
+    assert!(
+        is_colour(pixel, body),
+        "CG pixel {pixel:?}, expected body {body:?}"
+    );
+
+    // psi = +30 deg: the nose is up and to the RIGHT of the centre on screen (y grows downward).
+    let (s, c) = 30f32.to_radians().sin_cos();
+    let nose_dir = egui::vec2(s, -c);
+    let tail_dir = -nose_dir;
+    let mirrored_dir = egui::vec2(-s, -c);
+    let nose_m = reach_px(&image, cg, nose_dir) * m_per_px;
+    let tail_m = reach_px(&image, cg, tail_dir) * m_per_px;
+    let mirrored_m = reach_px(&image, cg, mirrored_dir) * m_per_px;
+    let expected_nose = (car.a_m + top_down::BODY_OVERHANG_M) as f32;
+    let expected_tail = (car.b_m + top_down::BODY_OVERHANG_M) as f32;
+    println!("reach: nose {nose_m:.2} m, tail {tail_m:.2} m, mirrored {mirrored_m:.2} m");
+    assert!(
+        (nose_m - expected_nose).abs() < 0.06,
+        "nose reach {nose_m} m, expected {expected_nose}"
+    );
+    assert!(
+        (tail_m - expected_tail).abs() < 0.06,
+        "tail reach {tail_m} m, expected {expected_tail}"
+    );
+    assert!(
+        mirrored_m < 0.7 * nose_m,
+        "up-left reach {mirrored_m} m should be much shorter than the nose's"
+    );
+
+    // Nothing but ground far from the car.
+    let ground = rgba8(top_down::palette::GROUND);
+    for (x, y) in [(5, 5), (395, 295), (300, 150)] {
+        assert!(
+            is_colour(image.pixel(x, y).unwrap(), ground),
+            "({x}, {y}) is not ground"
+        );
+    }
+}
+
+/// A right-hand circle from the origin, heading north: centre (0, radius).
+fn right_arc(radius_m: f64, to_angle_rad: f64, n: usize) -> Vec<[f64; 2]> {
+    (0..=n)
+        .map(|i| {
+            let theta = to_angle_rad * i as f64 / n as f64;
+            [radius_m * theta.sin(), radius_m * (1.0 - theta.cos())]
+        })
+        .collect()
+}
+
+#[test]
+fn top_down_trail_pixels_follow_its_points() {
+    let Some((device, queue)) = device_or_skip("top_down_trail_pixels_follow_its_points") else {
+        return;
+    };
+    let colour = [0.55, 0.10, 0.60, 1.0];
+    let points = right_arc(20.0, 1.2, 240);
+    let scene = TopDownScene {
+        camera: Camera {
+            center_m: [10.0, 8.0],
+            metres_per_px: 0.1,
+        },
+        trails: vec![Trail {
+            points_m: points.clone(),
+            colour,
+        }],
+        ..Default::default()
+    };
+    let image = top_down::render_scene_offscreen(&device, &queue, &scene, 320, 320).unwrap();
+    save(&image, "top_down_trail.png");
+    let viewport = full_viewport(&image);
+    let trail = rgba8(colour);
+
+    // Every trail point is drawn...
+    let screen: Vec<egui::Pos2> = points
+        .iter()
+        .map(|&p| world_to_screen_px(&scene.camera, viewport, p))
+        .collect();
+    for p in &screen {
+        let pixel = image.pixel(p.x as u32, p.y as u32).unwrap();
+        assert!(
+            is_colour(pixel, trail),
+            "trail point at {p:?} shows {pixel:?}"
+        );
+    }
+    // ... and every trail-coloured pixel lies within the line's half width of the polyline.
+    let distance_to_polyline = |q: egui::Pos2| {
+        screen
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (w[0], w[1]);
+                let ab = b - a;
+                let t = ((q - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+                (a + ab * t).distance(q)
+            })
+            .fold(f32::INFINITY, f32::min)
+    };
+    let mut count = 0;
+    for y in 0..image.height {
+        for x in 0..image.width {
+            if is_colour(image.pixel(x, y).unwrap(), trail) {
+                count += 1;
+                let centre = egui::pos2(x as f32 + 0.5, y as f32 + 0.5);
+                let d = distance_to_polyline(centre);
+                assert!(d < 2.5, "trail pixel ({x}, {y}) is {d:.2} px from the path");
+            }
+        }
+    }
+    let length_px = 20.0 * 1.2 / 0.1;
+    println!("{count} trail pixels for a {length_px} px long path");
+    assert!(
+        count as f64 > 2.0 * length_px,
+        "trail too thin: {count} pixels"
+    );
+}
