@@ -375,3 +375,201 @@ fn top_down_trail_pixels_follow_its_points() {
         "trail too thin: {count} pixels"
     );
 }
+
+/// A steady right turn, as the UI would show it: the linear car (blue) on a 30 m circle, the
+/// non-linear one (orange) understeering onto 40 m, both 40 m along their arcs from the origin
+/// (heading north), with trails, cones along the lane, and axle arrows.
+fn right_turn_scene() -> TopDownScene {
+    let lane = |radius_m: f64, theta: f64| [radius_m * theta.sin(), radius_m * (1.0 - theta.cos())];
+    let car_on_arc = |radius_m: f64, colour, steer_deg: f64, alpha_f_deg: f64, alpha_r_deg: f64| {
+        let theta = 40.0 / radius_m;
+        let [x_m, y_m] = lane(radius_m, theta);
+        let speed_mps = 15.0;
+        let lateral_accel = speed_mps * speed_mps / radius_m;
+        let (mass_kg, a_m, b_m) = (1500.0, 1.2, 1.4);
+        CarDrawing {
+            x_m,
+            y_m,
+            psi_rad: theta,
+            steer_rad: steer_deg.to_radians(),
+            a_m,
+            b_m,
+            track_m: 1.5,
+            colour,
+            front: AxleArrows {
+                slip_angle_rad: alpha_f_deg.to_radians(),
+                speed_mps,
+                lateral_force_n: mass_kg * lateral_accel * b_m / (a_m + b_m),
+            },
+            rear: AxleArrows {
+                slip_angle_rad: alpha_r_deg.to_radians(),
+                speed_mps,
+                lateral_force_n: mass_kg * lateral_accel * a_m / (a_m + b_m),
+            },
+        }
+    };
+    let trail = |radius_m: f64, colour: [f32; 4]| {
+        let theta_end = 40.0 / radius_m;
+        let mut points: Vec<[f64; 2]> = (0..=40)
+            .map(|i| [-20.0 + 0.5 * f64::from(i), 0.0])
+            .collect();
+        points.extend((1..=200).map(|i| lane(radius_m, theta_end * f64::from(i) / 200.0)));
+        Trail {
+            points_m: points,
+            colour: [colour[0], colour[1], colour[2], 0.85],
+        }
+    };
+    let mut cones = Vec::new();
+    for i in 0..=16 {
+        let theta = 0.1 * f64::from(i);
+        cones.push(lane(27.0, theta));
+        cones.push(lane(33.0, theta));
+    }
+    TopDownScene {
+        camera: Camera {
+            center_m: [25.0, 13.0],
+            metres_per_px: 0.05,
+        },
+        cars: vec![
+            car_on_arc(40.0, top_down::NONLINEAR_MODEL_COLOUR, 7.1, -8.0, -4.5),
+            car_on_arc(30.0, top_down::LINEAR_MODEL_COLOUR, 6.0, -4.0, -3.0),
+        ],
+        trails: vec![
+            trail(40.0, top_down::NONLINEAR_MODEL_COLOUR),
+            trail(30.0, top_down::LINEAR_MODEL_COLOUR),
+        ],
+        cones,
+        grid: true,
+        axle_arrows: true,
+        arrows: top_down::ArrowScales {
+            force_n_per_m: 2500.0,
+            speed_mps_per_m: 5.0,
+        },
+    }
+}
+
+/// Runs one egui frame that shows `scene` in a central panel with a scale bar, as the app would.
+fn egui_frame_with_view(
+    device: &wgpu::Device,
+    ctx: &egui::Context,
+    target: &OffscreenTarget,
+    pixels_per_point: f32,
+    scene: &TopDownScene,
+    view_rect: &mut egui::Rect,
+) -> egui::FullOutput {
+    use yawlab::render::offscreen;
+    let input = offscreen::egui_raw_input(device, target, pixels_per_point, 0.0);
+    ctx.run_ui(input, |ui| {
+        egui::CentralPanel::default().show(ui, |ui| {
+            let (rect, _) = ui.allocate_exact_size(ui.available_size(), egui::Sense::drag());
+            *view_rect = rect;
+            let painter = ui.painter_at(rect);
+            painter.add(top_down::top_down_callback(
+                ui.scope_id().with("top-down"),
+                rect,
+                scene.clone(),
+            ));
+            let bar = scene.camera.scale_bar(120.0);
+            let left = rect.left_bottom() + egui::vec2(16.0, -16.0);
+            let ink = egui::Color32::from_gray(30);
+            painter.line_segment([left, left + egui::vec2(bar.length_px, 0.0)], (2.0, ink));
+            for x in [0.0, bar.length_px] {
+                let tick = left + egui::vec2(x, 0.0);
+                painter.line_segment([tick, tick - egui::vec2(0.0, 6.0)], (2.0, ink));
+            }
+            painter.text(
+                left - egui::vec2(0.0, 8.0),
+                egui::Align2::LEFT_BOTTOM,
+                bar.label,
+                egui::FontId::proportional(14.0),
+                ink,
+            );
+        });
+    })
+}
+
+#[test]
+fn top_down_view_draws_through_egui_paint_callback() {
+    use yawlab::render::offscreen::{self, OFFSCREEN_FORMAT};
+    let Some((device, queue)) = device_or_skip("top_down_view_draws_through_egui_paint_callback")
+    else {
+        return;
+    };
+    let overview = right_turn_scene();
+    // At 2 points per pixel, a close-up of the blue car.
+    let mut close_up = overview.clone();
+    let blue = close_up.cars[1];
+    close_up.camera = Camera {
+        center_m: [blue.x_m, blue.y_m],
+        metres_per_px: 0.03,
+    };
+    // Points of bare ground (between grid lines, away from cars and cones) in each view.
+    let bare_close_up = [blue.x_m.floor() - 1.25, blue.y_m.floor() - 2.25];
+    for (scene, pixels_per_point, size, name, bare) in [
+        (
+            &overview,
+            1.0,
+            [800, 560],
+            "top_down_right_turn.png",
+            [30.5, -3.5],
+        ),
+        (
+            &close_up,
+            2.0,
+            [640, 480],
+            "top_down_right_turn_2x.png",
+            bare_close_up,
+        ),
+    ] {
+        let target = OffscreenTarget::new(&device, size[0], size[1]).unwrap();
+        let mut renderer = offscreen::egui_renderer(&device);
+        top_down::TopDownResources::register(&mut renderer, &device, OFFSCREEN_FORMAT);
+        let ctx = egui::Context::default();
+        let mut rect = egui::Rect::NOTHING;
+        let mut image = None;
+        for _ in 0..2 {
+            let output =
+                egui_frame_with_view(&device, &ctx, &target, pixels_per_point, scene, &mut rect);
+            image = Some(
+                offscreen::render_egui(
+                    &device,
+                    &queue,
+                    &mut renderer,
+                    &target,
+                    &ctx,
+                    output,
+                    wgpu::Color::BLACK,
+                )
+                .unwrap(),
+            );
+        }
+        let image = image.unwrap();
+        save(&image, name);
+
+        // Each car's body colour is at world_to_screen_px of its CG (in points, times the scale).
+        for car in &scene.cars {
+            let cg_points = world_to_screen_px(&scene.camera, rect, [car.x_m, car.y_m]);
+            if !rect.shrink(20.0).contains(cg_points) {
+                continue;
+            }
+            let cg = cg_points * pixels_per_point;
+            // Sample 0.45 m to the car's right of the CG, clear of the arrows along its axis.
+            let right = egui::vec2(car.psi_rad.cos() as f32, car.psi_rad.sin() as f32);
+            let behind = cg + right * (0.45 / scene.camera.metres_per_px as f32 * pixels_per_point);
+            let pixel = image.pixel(behind.x as u32, behind.y as u32).unwrap();
+            assert!(
+                is_colour(pixel, rgba8(car.colour)),
+                "{name}: car at {behind:?} shows {pixel:?}, expected {:?}",
+                rgba8(car.colour)
+            );
+        }
+        // Outside the view, egui's panel; inside but away from everything, the ground.
+        let ground = rgba8(top_down::palette::GROUND);
+        let far = world_to_screen_px(&scene.camera, rect, bare) * pixels_per_point;
+        let pixel = image.pixel(far.x as u32, far.y as u32).unwrap();
+        assert!(
+            is_colour(pixel, ground),
+            "{name}: ground at {far:?} shows {pixel:?}"
+        );
+    }
+}

@@ -65,16 +65,19 @@ pub mod palette {
     pub const CONE: [f32; 4] = [0.95, 0.33, 0.08, 1.0];
     /// The ring around each cone.
     pub const CONE_RING: [f32; 4] = [0.25, 0.12, 0.05, 1.0];
+    /// The light outline under velocity and force arrows, so they read over a car body.
+    pub const HALO: [f32; 4] = [1.0, 1.0, 1.0, 0.75];
 }
 
 /// Grid lines closer than this on screen are not drawn; the next coarser spacing is used.
-pub const MIN_GRID_SPACING_PX: f64 = 12.0;
+pub const MIN_GRID_SPACING_PX: f64 = 16.0;
 
 const TRAIL_WIDTH_PX: f32 = 2.5;
 const OUTLINE_WIDTH_PX: f32 = 1.5;
 const ARROW_SHAFT_PX: f32 = 2.5;
 const ARROW_HEAD_PX: f32 = 10.0;
 const HEADING_LINE_PX: f32 = 1.5;
+const HALO_PX: f32 = 1.5;
 const CONE_RADIUS_M: f32 = 0.18;
 const CONE_MIN_RADIUS_PX: f32 = 3.0;
 
@@ -252,7 +255,8 @@ pub fn screen_px_to_world(camera: &Camera, viewport: egui::Rect, pos: egui::Pos2
 pub struct ArrowScales {
     /// Newtons of lateral tyre force per metre of arrow. Default 2000 N/m.
     pub force_n_per_m: f64,
-    /// Metres per second of speed per metre of velocity arrow. Default 10 (m/s)/m.
+    /// Metres per second of speed per metre of velocity arrow. Default 5 (m/s)/m, so a car at
+    /// 20 m/s has arrows about as long as itself (small slip angles need long lines to show).
     pub speed_mps_per_m: f64,
 }
 
@@ -260,7 +264,7 @@ impl Default for ArrowScales {
     fn default() -> Self {
         Self {
             force_n_per_m: 2000.0,
-            speed_mps_per_m: 10.0,
+            speed_mps_per_m: 5.0,
         }
     }
 }
@@ -603,6 +607,8 @@ fn axle_arrows(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing, scales: &Arro
         (car.a_m as f32, car.psi_rad + car.steer_rad, &car.front),
         (-(car.b_m as f32), car.psi_rad, &car.rear),
     ];
+    // Strokes are collected so that all halos go under all strokes of this car.
+    let mut strokes: Vec<Stroke> = Vec::with_capacity(6);
     for (ahead_m, wheel_heading_rad, arrows) in axles {
         let centre = frame.at(ahead_m, 0.0);
         let heading = direction(wheel_heading_rad);
@@ -610,7 +616,7 @@ fn axle_arrows(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing, scales: &Arro
         let velocity_dir = direction(wheel_heading_rad + arrows.slip_angle_rad);
 
         // Velocity against wheel heading, with the slip angle between them filled in; the
-        // heading line is as long as the velocity arrow, so only the angle differs.
+        // heading line reaches a little beyond the arrow's tip, so both directions stay visible.
         if velocity_len_m > mesh.metres_per_px {
             if arrows.slip_angle_rad.abs() > 1e-4 {
                 mesh.wedge(
@@ -621,28 +627,65 @@ fn axle_arrows(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing, scales: &Arro
                     rgba8(palette::SLIP_WEDGE),
                 );
             }
-            mesh.line(
-                centre,
-                centre + heading * velocity_len_m,
-                HEADING_LINE_PX,
-                rgba8(palette::WHEEL_HEADING),
-            );
-            mesh.arrow(
-                centre,
-                centre + velocity_dir * velocity_len_m,
-                rgba8(palette::VELOCITY),
-            );
+            strokes.push(Stroke {
+                from: centre,
+                to: centre + heading * (1.25 * velocity_len_m),
+                arrow: false,
+                colour: palette::WHEEL_HEADING,
+            });
+            strokes.push(Stroke {
+                from: centre,
+                to: centre + velocity_dir * velocity_len_m,
+                arrow: true,
+                colour: palette::VELOCITY,
+            });
         }
 
         // Lateral force, along the wheel's right axis (negative force points left).
         let force_len_m = (arrows.lateral_force_n / scales.force_n_per_m.max(1e-9)) as f32;
         let wheel_right = Vec2::new(-heading.y, heading.x);
         if force_len_m.abs() > mesh.metres_per_px {
+            strokes.push(Stroke {
+                from: centre,
+                to: centre + wheel_right * force_len_m,
+                arrow: true,
+                colour: palette::LATERAL_FORCE,
+            });
+        }
+    }
+    let halo = rgba8(palette::HALO);
+    for stroke in &strokes {
+        stroke.draw(mesh, HALO_PX, halo);
+    }
+    for stroke in &strokes {
+        stroke.draw(mesh, 0.0, rgba8(stroke.colour));
+    }
+}
+
+/// A line or arrow of the axle diagrams.
+struct Stroke {
+    from: Vec2,
+    to: Vec2,
+    arrow: bool,
+    colour: [f32; 4],
+}
+
+impl Stroke {
+    /// Draws the stroke grown by `grow_px` on every side (for its halo) in `colour`.
+    fn draw(&self, mesh: &mut Mesh<'_>, grow_px: f32, colour: [u8; 4]) {
+        let grow_m = grow_px * mesh.metres_per_px;
+        let along = (self.to - self.from).normalize_or_zero();
+        let (from, to) = (self.from - along * grow_m, self.to + along * grow_m);
+        if self.arrow {
             mesh.arrow(
-                centre,
-                centre + wheel_right * force_len_m,
-                rgba8(palette::LATERAL_FORCE),
+                from,
+                to + along * grow_m,
+                ARROW_SHAFT_PX + 2.0 * grow_px,
+                ARROW_HEAD_PX + 3.0 * grow_px,
+                colour,
             );
+        } else {
+            mesh.line(from, to, HEADING_LINE_PX + 2.0 * grow_px, colour);
         }
     }
 }
@@ -763,15 +806,16 @@ impl Mesh<'_> {
 
     /// An arrow from `from` to `to`: a shaft and a triangular head, both of fixed screen size
     /// (the head shrinks for arrows shorter than it).
-    fn arrow(&mut self, from: Vec2, to: Vec2, colour: [u8; 4]) {
+    fn arrow(&mut self, from: Vec2, to: Vec2, shaft_px: f32, head_px: f32, colour: [u8; 4]) {
         let length = from.distance(to);
         let Some(along) = (to - from).try_normalize() else {
             return;
         };
-        let head_len = (ARROW_HEAD_PX * self.metres_per_px).min(0.6 * length);
-        let head_half_width = 0.45 * head_len.max(ARROW_SHAFT_PX * self.metres_per_px);
+        let head_len = (head_px * self.metres_per_px).min(0.6 * length);
+        let head_half_width = 0.45 * head_len.max(shaft_px * self.metres_per_px);
         let base = to - along * head_len;
-        self.line(from, base, ARROW_SHAFT_PX, colour);
+        // The shaft runs a little into the head so the two always join.
+        self.line(from, base + along * (0.3 * head_len), shaft_px, colour);
         let side = Vec2::new(-along.y, along.x) * head_half_width;
         self.triangle(base - side, to, base + side, colour);
     }
@@ -1054,7 +1098,7 @@ impl egui_wgpu::CallbackTrait for TopDownCallback {
 
 /// A paint callback that draws `scene` filling `rect` (egui points); add it with
 /// `ui.painter().add(top_down_callback(id, rect, scene))`. `view_id` tells views apart when there
-/// are several (e.g. `ui.id().with("top-down")`); [`TopDownResources`] must be registered.
+/// are several (e.g. `ui.scope_id().with("top-down")`); [`TopDownResources`] must be registered.
 #[must_use]
 pub fn top_down_callback(
     view_id: egui::Id,
@@ -1162,7 +1206,7 @@ mod tests {
             }
         );
         assert_eq!(
-            at(0.8),
+            at(0.6),
             GridSpacing {
                 minor_m: 10.0,
                 major_m: 50.0
