@@ -546,27 +546,30 @@ fn car_body(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing) {
     ];
     mesh.quad(corners, rgba8(body));
 
-    // Glass: a windscreen ahead of the middle and a smaller rear window, so the nose is obvious.
+    // Glass, so the nose is obvious at a glance: a windscreen from 0.35 m behind the front axle
+    // back by up to 0.55 m, and a shorter rear window just ahead of the rear axle. Both taper
+    // toward the nearer end of the car.
     let glass = rgba8(mix_rgb(body, [0.86, 0.92, 0.97, 1.0], 0.75));
-    let roof_front = a - 0.55 * (a + b).min(3.0) * 0.5;
-    let screen_len = 0.55_f32.min(0.3 * (a + b));
-    let inset = 0.12 * half_width;
+    let screen_len = 0.55_f32.min(0.2 * (a + b));
+    let screen_front = a - 0.35;
+    let rear_window_back = -b + 0.1;
+    let narrow = half_width * 0.64;
+    let wide = half_width * 0.76;
     mesh.quad(
         [
-            frame.at(roof_front, -(half_width - 2.0 * inset)),
-            frame.at(roof_front + screen_len, -(half_width - 3.0 * inset)),
-            frame.at(roof_front + screen_len, half_width - 3.0 * inset),
-            frame.at(roof_front, half_width - 2.0 * inset),
+            frame.at(screen_front - screen_len, -wide),
+            frame.at(screen_front, -narrow),
+            frame.at(screen_front, narrow),
+            frame.at(screen_front - screen_len, wide),
         ],
         glass,
     );
-    let back_window = -b + 0.1;
     mesh.quad(
         [
-            frame.at(back_window, -(half_width - 3.0 * inset)),
-            frame.at(back_window + 0.6 * screen_len, -(half_width - 2.0 * inset)),
-            frame.at(back_window + 0.6 * screen_len, half_width - 2.0 * inset),
-            frame.at(back_window, half_width - 3.0 * inset),
+            frame.at(rear_window_back, -narrow),
+            frame.at(rear_window_back + 0.6 * screen_len, -wide),
+            frame.at(rear_window_back + 0.6 * screen_len, wide),
+            frame.at(rear_window_back, narrow),
         ],
         glass,
     );
@@ -928,6 +931,10 @@ impl TopDownResources {
 
     /// [`Self::register`] for eframe: call once from the app's constructor with
     /// `creation_context.wgpu_render_state`.
+    ///
+    /// The pipeline has no depth attachment and one sample, matching eframe's defaults
+    /// (`NativeOptions::depth_buffer = 0`, `multisampling = 0`); changing those would make wgpu
+    /// reject the view's draw call.
     pub fn register_with_eframe(render_state: &egui_wgpu::RenderState) {
         Self::register(
             &mut render_state.renderer.write(),
