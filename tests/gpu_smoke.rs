@@ -30,14 +30,9 @@ fn device_or_skip(test: &str) -> Option<(wgpu::Device, wgpu::Queue)> {
 }
 
 fn assert_close(image: &RgbaImage, x: u32, y: u32, expected: [u8; 4], what: &str) {
-    let got = image
-        .pixel(x, y)
-        .unwrap_or_else(|| panic!("{what}: ({x}, {y}) is outside the image"));
+    let got = image.pixel(x, y).unwrap_or_else(|| panic!("{what}: ({x}, {y}) is outside the image"));
     let close = got.iter().zip(expected).all(|(&g, e)| g.abs_diff(e) <= 1);
-    assert!(
-        close,
-        "{what}: pixel ({x}, {y}) is {got:?}, expected {expected:?}"
-    );
+    assert!(close, "{what}: pixel ({x}, {y}) is {got:?}, expected {expected:?}");
 }
 
 #[test]
@@ -54,22 +49,12 @@ fn quad_of_known_colour_reads_back() {
     // A quad over the middle half of the target, in clip space (identity transform).
     let orange = [255, 128, 0, 255];
     let corners = [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]];
-    let vertices: Vec<SolidVertex> = [0, 1, 2, 0, 2, 3]
-        .iter()
-        .map(|&i| SolidVertex {
-            position_m: corners[i],
-            colour: orange,
-        })
-        .collect();
+    let vertices: Vec<SolidVertex> =
+        [0, 1, 2, 0, 2, 3].iter().map(|&i| SolidVertex { position_m: corners[i], colour: orange }).collect();
     let uniforms = SolidUniforms::new(glam::Mat4::IDENTITY, target.texture().format());
     batch.upload(&device, &queue, &uniforms, &vertices);
 
-    let background = wgpu::Color {
-        r: 0.2,
-        g: 0.4,
-        b: 0.6,
-        a: 1.0,
-    };
+    let background = wgpu::Color { r: 0.2, g: 0.4, b: 0.6, a: 1.0 };
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
     {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -93,16 +78,7 @@ fn quad_of_known_colour_reads_back() {
         assert_close(&image, x, y, orange, "inside the quad");
     }
     // Outside, including the last column, which sits right before the row padding.
-    for (x, y) in [
-        (0, 0),
-        (99, 0),
-        (99, 59),
-        (0, 59),
-        (10, 30),
-        (90, 30),
-        (50, 5),
-        (50, 55),
-    ] {
+    for (x, y) in [(0, 0), (99, 0), (99, 59), (0, 59), (10, 30), (90, 30), (50, 5), (50, 55)] {
         assert_close(&image, x, y, bg, "background");
     }
 }
@@ -118,41 +94,19 @@ fn egui_frame_renders_offscreen() {
     let ctx = egui::Context::default();
     let fill = egui::Color32::from_rgb(40, 160, 90);
     let run = |ctx: &egui::Context| {
-        ctx.run_ui(
-            offscreen::egui_raw_input(&device, &target, 2.0, 0.0),
-            |ui| {
-                egui::CentralPanel::default()
-                    .frame(egui::Frame::new().fill(fill))
-                    .show(ui, |ui| {
-                        ui.label("yawlab");
-                    });
-            },
-        )
+        ctx.run_ui(offscreen::egui_raw_input(&device, &target, 2.0, 0.0), |ui| {
+            egui::CentralPanel::default().frame(egui::Frame::new().fill(fill)).show(ui, |ui| {
+                ui.label("yawlab");
+            });
+        })
     };
     // Two frames, like a window's first two: the first uploads the font atlas.
     let first = run(&ctx);
-    offscreen::render_egui(
-        &device,
-        &queue,
-        &mut renderer,
-        &target,
-        &ctx,
-        first,
-        wgpu::Color::BLACK,
-    )
-    .unwrap();
+    offscreen::render_egui(&device, &queue, &mut renderer, &target, &ctx, first, wgpu::Color::BLACK).unwrap();
     let output = run(&ctx);
     assert_eq!(output.pixels_per_point, 2.0);
-    let image = offscreen::render_egui(
-        &device,
-        &queue,
-        &mut renderer,
-        &target,
-        &ctx,
-        output,
-        wgpu::Color::BLACK,
-    )
-    .unwrap();
+    let image =
+        offscreen::render_egui(&device, &queue, &mut renderer, &target, &ctx, output, wgpu::Color::BLACK).unwrap();
 
     // The panel's fill comes out as the same sRGB bytes, as in a window.
     assert_close(&image, 150, 100, [40, 160, 90, 255], "panel fill");
@@ -161,18 +115,13 @@ fn egui_frame_renders_offscreen() {
         .flat_map(|y| (0..100).map(move |x| (x, y)))
         .filter(|&(x, y)| image.pixel(x, y).unwrap()[..3] != [40, 160, 90])
         .count();
-    assert!(
-        text_pixels > 20,
-        "no text drawn ({text_pixels} pixels differ from the fill)"
-    );
+    assert!(text_pixels > 20, "no text drawn ({text_pixels} pixels differ from the fill)");
 }
 
 // ---------------------------------------------------------------------------------------------
 // The top-down view
 
-use yawlab::render::top_down::{
-    self, AxleArrows, Camera, CarDrawing, TopDownScene, Trail, world_to_screen_px,
-};
+use yawlab::render::top_down::{self, AxleArrows, Camera, CarDrawing, TopDownScene, Trail, world_to_screen_px};
 
 fn car_at(x_m: f64, y_m: f64, psi_deg: f64, colour: [f32; 4]) -> CarDrawing {
     CarDrawing {
@@ -198,10 +147,7 @@ fn is_colour(pixel: [u8; 4], colour: [u8; 4]) -> bool {
 }
 
 fn full_viewport(image: &RgbaImage) -> egui::Rect {
-    egui::Rect::from_min_size(
-        egui::Pos2::ZERO,
-        egui::vec2(image.width as f32, image.height as f32),
-    )
+    egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(image.width as f32, image.height as f32))
 }
 
 /// Pixels from `start` along the screen direction `dir` (unit, y down) until the ground shows.
@@ -230,9 +176,7 @@ fn save(image: &RgbaImage, name: &str) {
 
 #[test]
 fn top_down_car_is_where_the_camera_says_and_turns_right() {
-    let Some((device, queue)) =
-        device_or_skip("top_down_car_is_where_the_camera_says_and_turns_right")
-    else {
+    let Some((device, queue)) = device_or_skip("top_down_car_is_where_the_camera_says_and_turns_right") else {
         return;
     };
     // Far from the origin, to show that f64 positions survive the trip to f32.
@@ -240,10 +184,7 @@ fn top_down_car_is_where_the_camera_says_and_turns_right() {
     let colour = top_down::LINEAR_MODEL_COLOUR;
     let car = car_at(centre[0] + 1.0, centre[1] - 2.0, 30.0, colour);
     let scene = TopDownScene {
-        camera: Camera {
-            center_m: centre,
-            metres_per_px: 0.02,
-        },
+        camera: Camera { center_m: centre, metres_per_px: 0.02 },
         cars: vec![car],
         ..Default::default()
     };
@@ -254,17 +195,10 @@ fn top_down_car_is_where_the_camera_says_and_turns_right() {
 
     // The centre of gravity shows the body colour, where world_to_screen_px puts it.
     let cg = world_to_screen_px(&scene.camera, viewport, [car.x_m, car.y_m]);
-    assert_eq!(
-        cg,
-        egui::pos2(100.0, 100.0),
-        "car 2 m left, 1 m up of centre at 50 px/m"
-    );
+    assert_eq!(cg, egui::pos2(100.0, 100.0), "car 2 m left, 1 m up of centre at 50 px/m");
     let body = rgba8(colour);
     let pixel = image.pixel(cg.x as u32, cg.y as u32).unwrap();
-    assert!(
-        is_colour(pixel, body),
-        "CG pixel {pixel:?}, expected body {body:?}"
-    );
+    assert!(is_colour(pixel, body), "CG pixel {pixel:?}, expected body {body:?}");
 
     // psi = +30 deg: the nose is up and to the RIGHT of the centre on screen (y grows downward).
     let (s, c) = 30f32.to_radians().sin_cos();
@@ -277,26 +211,14 @@ fn top_down_car_is_where_the_camera_says_and_turns_right() {
     let expected_nose = (car.a_m + top_down::BODY_OVERHANG_M) as f32;
     let expected_tail = (car.b_m + top_down::BODY_OVERHANG_M) as f32;
     println!("reach: nose {nose_m:.2} m, tail {tail_m:.2} m, mirrored {mirrored_m:.2} m");
-    assert!(
-        (nose_m - expected_nose).abs() < 0.06,
-        "nose reach {nose_m} m, expected {expected_nose}"
-    );
-    assert!(
-        (tail_m - expected_tail).abs() < 0.06,
-        "tail reach {tail_m} m, expected {expected_tail}"
-    );
-    assert!(
-        mirrored_m < 0.7 * nose_m,
-        "up-left reach {mirrored_m} m should be much shorter than the nose's"
-    );
+    assert!((nose_m - expected_nose).abs() < 0.06, "nose reach {nose_m} m, expected {expected_nose}");
+    assert!((tail_m - expected_tail).abs() < 0.06, "tail reach {tail_m} m, expected {expected_tail}");
+    assert!(mirrored_m < 0.7 * nose_m, "up-left reach {mirrored_m} m should be much shorter than the nose's");
 
     // Nothing but ground far from the car.
     let ground = rgba8(top_down::palette::GROUND);
     for (x, y) in [(5, 5), (395, 295), (300, 150)] {
-        assert!(
-            is_colour(image.pixel(x, y).unwrap(), ground),
-            "({x}, {y}) is not ground"
-        );
+        assert!(is_colour(image.pixel(x, y).unwrap(), ground), "({x}, {y}) is not ground");
     }
 }
 
@@ -318,14 +240,8 @@ fn top_down_trail_pixels_follow_its_points() {
     let colour = [0.55, 0.10, 0.60, 1.0];
     let points = right_arc(20.0, 1.2, 240);
     let scene = TopDownScene {
-        camera: Camera {
-            center_m: [10.0, 8.0],
-            metres_per_px: 0.1,
-        },
-        trails: vec![Trail {
-            points_m: points.clone(),
-            colour,
-        }],
+        camera: Camera { center_m: [10.0, 8.0], metres_per_px: 0.1 },
+        trails: vec![Trail { points_m: points.clone(), colour }],
         ..Default::default()
     };
     let image = top_down::render_scene_offscreen(&device, &queue, &scene, 320, 320).unwrap();
@@ -334,16 +250,10 @@ fn top_down_trail_pixels_follow_its_points() {
     let trail = rgba8(colour);
 
     // Every trail point is drawn...
-    let screen: Vec<egui::Pos2> = points
-        .iter()
-        .map(|&p| world_to_screen_px(&scene.camera, viewport, p))
-        .collect();
+    let screen: Vec<egui::Pos2> = points.iter().map(|&p| world_to_screen_px(&scene.camera, viewport, p)).collect();
     for p in &screen {
         let pixel = image.pixel(p.x as u32, p.y as u32).unwrap();
-        assert!(
-            is_colour(pixel, trail),
-            "trail point at {p:?} shows {pixel:?}"
-        );
+        assert!(is_colour(pixel, trail), "trail point at {p:?} shows {pixel:?}");
     }
     // ... and every trail-coloured pixel lies within the line's half width of the polyline.
     let distance_to_polyline = |q: egui::Pos2| {
@@ -370,10 +280,7 @@ fn top_down_trail_pixels_follow_its_points() {
     }
     let length_px = 20.0 * 1.2 / 0.1;
     println!("{count} trail pixels for a {length_px} px long path");
-    assert!(
-        count as f64 > 2.0 * length_px,
-        "trail too thin: {count} pixels"
-    );
+    assert!(count as f64 > 2.0 * length_px, "trail too thin: {count} pixels");
 }
 
 /// A steady right turn, as the UI would show it: the linear car (blue) on a 30 m circle, the
@@ -410,14 +317,9 @@ fn right_turn_scene() -> TopDownScene {
     };
     let trail = |radius_m: f64, colour: [f32; 4]| {
         let theta_end = 40.0 / radius_m;
-        let mut points: Vec<[f64; 2]> = (0..=40)
-            .map(|i| [-20.0 + 0.5 * f64::from(i), 0.0])
-            .collect();
+        let mut points: Vec<[f64; 2]> = (0..=40).map(|i| [-20.0 + 0.5 * f64::from(i), 0.0]).collect();
         points.extend((1..=200).map(|i| lane(radius_m, theta_end * f64::from(i) / 200.0)));
-        Trail {
-            points_m: points,
-            colour: [colour[0], colour[1], colour[2], 0.85],
-        }
+        Trail { points_m: points, colour: [colour[0], colour[1], colour[2], 0.85] }
     };
     let mut cones = Vec::new();
     for i in 0..=16 {
@@ -426,25 +328,16 @@ fn right_turn_scene() -> TopDownScene {
         cones.push(lane(33.0, theta));
     }
     TopDownScene {
-        camera: Camera {
-            center_m: [25.0, 13.0],
-            metres_per_px: 0.05,
-        },
+        camera: Camera { center_m: [25.0, 13.0], metres_per_px: 0.05 },
         cars: vec![
             car_on_arc(40.0, top_down::NONLINEAR_MODEL_COLOUR, 7.1, -8.0, -4.5),
             car_on_arc(30.0, top_down::LINEAR_MODEL_COLOUR, 6.0, -4.0, -3.0),
         ],
-        trails: vec![
-            trail(40.0, top_down::NONLINEAR_MODEL_COLOUR),
-            trail(30.0, top_down::LINEAR_MODEL_COLOUR),
-        ],
+        trails: vec![trail(40.0, top_down::NONLINEAR_MODEL_COLOUR), trail(30.0, top_down::LINEAR_MODEL_COLOUR)],
         cones,
         grid: true,
         axle_arrows: true,
-        arrows: top_down::ArrowScales {
-            force_n_per_m: 2500.0,
-            speed_mps_per_m: 5.0,
-        },
+        arrows: top_down::ArrowScales { force_n_per_m: 2500.0, speed_mps_per_m: 5.0 },
     }
 }
 
@@ -464,11 +357,7 @@ fn egui_frame_with_view(
             let (rect, _) = ui.allocate_exact_size(ui.available_size(), egui::Sense::drag());
             *view_rect = rect;
             let painter = ui.painter_at(rect);
-            painter.add(top_down::top_down_callback(
-                ui.scope_id().with("top-down"),
-                rect,
-                scene.clone(),
-            ));
+            painter.add(top_down::top_down_callback(ui.scope_id().with("top-down"), rect, scene.clone()));
             let bar = scene.camera.scale_bar(120.0);
             let left = rect.left_bottom() + egui::vec2(16.0, -16.0);
             let ink = egui::Color32::from_gray(30);
@@ -491,35 +380,19 @@ fn egui_frame_with_view(
 #[test]
 fn top_down_view_draws_through_egui_paint_callback() {
     use yawlab::render::offscreen::{self, OFFSCREEN_FORMAT};
-    let Some((device, queue)) = device_or_skip("top_down_view_draws_through_egui_paint_callback")
-    else {
+    let Some((device, queue)) = device_or_skip("top_down_view_draws_through_egui_paint_callback") else {
         return;
     };
     let overview = right_turn_scene();
     // At 2 points per pixel, a close-up of the blue car.
     let mut close_up = overview.clone();
     let blue = close_up.cars[1];
-    close_up.camera = Camera {
-        center_m: [blue.x_m, blue.y_m],
-        metres_per_px: 0.03,
-    };
+    close_up.camera = Camera { center_m: [blue.x_m, blue.y_m], metres_per_px: 0.03 };
     // Points of bare ground (between grid lines, away from cars and cones) in each view.
     let bare_close_up = [blue.x_m.floor() - 1.25, blue.y_m.floor() - 2.25];
     for (scene, pixels_per_point, size, name, bare) in [
-        (
-            &overview,
-            1.0,
-            [800, 560],
-            "top_down_right_turn.png",
-            [30.5, -3.5],
-        ),
-        (
-            &close_up,
-            2.0,
-            [640, 480],
-            "top_down_right_turn_2x.png",
-            bare_close_up,
-        ),
+        (&overview, 1.0, [800, 560], "top_down_right_turn.png", [30.5, -3.5]),
+        (&close_up, 2.0, [640, 480], "top_down_right_turn_2x.png", bare_close_up),
     ] {
         let target = OffscreenTarget::new(&device, size[0], size[1]).unwrap();
         let mut renderer = offscreen::egui_renderer(&device);
@@ -528,19 +401,10 @@ fn top_down_view_draws_through_egui_paint_callback() {
         let mut rect = egui::Rect::NOTHING;
         let mut image = None;
         for _ in 0..2 {
-            let output =
-                egui_frame_with_view(&device, &ctx, &target, pixels_per_point, scene, &mut rect);
+            let output = egui_frame_with_view(&device, &ctx, &target, pixels_per_point, scene, &mut rect);
             image = Some(
-                offscreen::render_egui(
-                    &device,
-                    &queue,
-                    &mut renderer,
-                    &target,
-                    &ctx,
-                    output,
-                    wgpu::Color::BLACK,
-                )
-                .unwrap(),
+                offscreen::render_egui(&device, &queue, &mut renderer, &target, &ctx, output, wgpu::Color::BLACK)
+                    .unwrap(),
             );
         }
         let image = image.unwrap();
@@ -567,9 +431,6 @@ fn top_down_view_draws_through_egui_paint_callback() {
         let ground = rgba8(top_down::palette::GROUND);
         let far = world_to_screen_px(&scene.camera, rect, bare) * pixels_per_point;
         let pixel = image.pixel(far.x as u32, far.y as u32).unwrap();
-        assert!(
-            is_colour(pixel, ground),
-            "{name}: ground at {far:?} shows {pixel:?}"
-        );
+        assert!(is_colour(pixel, ground), "{name}: ground at {far:?} shows {pixel:?}");
     }
 }

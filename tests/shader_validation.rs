@@ -22,11 +22,7 @@ fn shader_files() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
-        .map(|entry| {
-            entry
-                .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
-                .path()
-        })
+        .map(|entry| entry.unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display())).path())
         .filter(|path| path.extension().is_some_and(|ext| ext == "wgsl"))
         .collect();
     files.sort();
@@ -44,8 +40,7 @@ fn check_file(path: &Path) -> Vec<String> {
         Ok(module) => module,
         Err(e) => return vec![e.emit_to_string_with_path(&source, &name)],
     };
-    let info = match Validator::new(ValidationFlags::all(), Capabilities::empty()).validate(&module)
-    {
+    let info = match Validator::new(ValidationFlags::all(), Capabilities::empty()).validate(&module) {
         Ok(info) => info,
         Err(e) => return vec![e.emit_to_string_with_path(&source, &name)],
     };
@@ -54,64 +49,31 @@ fn check_file(path: &Path) -> Vec<String> {
     for (_, global) in module.global_variables.iter() {
         let what = global.name.as_deref().unwrap_or("<unnamed>");
         if let naga::AddressSpace::Storage { .. } = global.space {
-            problems.push(format!(
-                "global `{what}` is a storage buffer (WebGL2 has none)"
-            ));
+            problems.push(format!("global `{what}` is a storage buffer (WebGL2 has none)"));
         }
-        if let naga::TypeInner::Image {
-            class: naga::ImageClass::Storage { .. },
-            ..
-        } = module.types[global.ty].inner
-        {
-            problems.push(format!(
-                "global `{what}` is a storage texture (WebGL2 has none)"
-            ));
+        if let naga::TypeInner::Image { class: naga::ImageClass::Storage { .. }, .. } = module.types[global.ty].inner {
+            problems.push(format!("global `{what}` is a storage texture (WebGL2 has none)"));
         }
     }
-    let stages: Vec<(naga::ShaderStage, &str)> = module
-        .entry_points
-        .iter()
-        .map(|ep| (ep.stage, ep.name.as_str()))
-        .collect();
+    let stages: Vec<(naga::ShaderStage, &str)> =
+        module.entry_points.iter().map(|ep| (ep.stage, ep.name.as_str())).collect();
     for &(stage, entry) in &stages {
-        if !matches!(
-            stage,
-            naga::ShaderStage::Vertex | naga::ShaderStage::Fragment
-        ) {
-            problems.push(format!(
-                "entry point `{entry}` is {stage:?} (WebGL2: vertex and fragment only)"
-            ));
+        if !matches!(stage, naga::ShaderStage::Vertex | naga::ShaderStage::Fragment) {
+            problems.push(format!("entry point `{entry}` is {stage:?} (WebGL2: vertex and fragment only)"));
         }
     }
-    for (stage, wanted) in [
-        (naga::ShaderStage::Vertex, "vs_main"),
-        (naga::ShaderStage::Fragment, "fs_main"),
-    ] {
-        let of_stage: Vec<&str> = stages
-            .iter()
-            .filter(|s| s.0 == stage)
-            .map(|s| s.1)
-            .collect();
+    for (stage, wanted) in [(naga::ShaderStage::Vertex, "vs_main"), (naga::ShaderStage::Fragment, "fs_main")] {
+        let of_stage: Vec<&str> = stages.iter().filter(|s| s.0 == stage).map(|s| s.1).collect();
         if of_stage != [wanted] {
-            problems.push(format!(
-                "{stage:?} entry points are {of_stage:?}; house style wants exactly [\"{wanted}\"]"
-            ));
+            problems.push(format!("{stage:?} entry points are {of_stage:?}; house style wants exactly [\"{wanted}\"]"));
         }
     }
 
-    let options = glsl::Options {
-        version: glsl::Version::Embedded {
-            version: 300,
-            is_webgl: true,
-        },
-        ..glsl::Options::default()
-    };
+    let options =
+        glsl::Options { version: glsl::Version::Embedded { version: 300, is_webgl: true }, ..glsl::Options::default() };
     for &(stage, entry) in &stages {
-        let pipeline_options = glsl::PipelineOptions {
-            shader_stage: stage,
-            entry_point: entry.to_owned(),
-            multiview: None,
-        };
+        let pipeline_options =
+            glsl::PipelineOptions { shader_stage: stage, entry_point: entry.to_owned(), multiview: None };
         let mut glsl_source = String::new();
         let written = glsl::Writer::new(
             &mut glsl_source,
@@ -123,9 +85,7 @@ fn check_file(path: &Path) -> Vec<String> {
         )
         .and_then(|mut writer| writer.write());
         if let Err(e) = written {
-            problems.push(format!(
-                "entry point `{entry}` does not translate to GLSL ES 3.00 (WebGL2): {e}"
-            ));
+            problems.push(format!("entry point `{entry}` does not translate to GLSL ES 3.00 (WebGL2): {e}"));
         }
     }
     problems
@@ -139,11 +99,7 @@ fn every_shader_validates_for_webgl2() {
     let mut report = String::new();
     for path in &files {
         let problems = check_file(path);
-        println!(
-            "{}: {}",
-            path.display(),
-            if problems.is_empty() { "ok" } else { "FAILED" }
-        );
+        println!("{}: {}", path.display(), if problems.is_empty() { "ok" } else { "FAILED" });
         for problem in problems {
             report.push_str(&format!("\n--- {}\n{problem}\n", path.display()));
         }

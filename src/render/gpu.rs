@@ -24,10 +24,7 @@ pub fn requested_backends() -> wgpu::Backends {
 /// `llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan, Cpu, driver llvmpipe Mesa 22.3.6)`.
 #[must_use]
 pub fn describe_adapter(info: &wgpu::AdapterInfo) -> String {
-    format!(
-        "{} ({:?}, {:?}, driver {} {})",
-        info.name, info.backend, info.device_type, info.driver, info.driver_info
-    )
+    format!("{} ({:?}, {:?}, driver {} {})", info.name, info.backend, info.device_type, info.driver, info.driver_info)
 }
 
 /// Creates a device and queue without any window or display, on the software adapter if there is
@@ -43,8 +40,7 @@ pub fn headless_device() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo
     pollster::block_on(headless_device_async())
 }
 
-async fn headless_device_async()
--> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo), RenderError> {
+async fn headless_device_async() -> Result<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo), RenderError> {
     let backends = requested_backends();
     let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
     descriptor.backends = backends;
@@ -54,8 +50,7 @@ async fn headless_device_async()
     let info = adapter.get_info();
     log::info!("wgpu adapter: {}", describe_adapter(&info));
 
-    let required_limits =
-        wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
+    let required_limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
     let (device, queue) = adapter
         .request_device(&wgpu::DeviceDescriptor {
             label: Some("yawlab headless"),
@@ -64,23 +59,14 @@ async fn headless_device_async()
             ..Default::default()
         })
         .await
-        .map_err(|source| RenderError::RequestDevice {
-            adapter: info.name.clone(),
-            source,
-        })?;
+        .map_err(|source| RenderError::RequestDevice { adapter: info.name.clone(), source })?;
     Ok((device, queue, info))
 }
 
-async fn choose_adapter(
-    instance: &wgpu::Instance,
-    backends: wgpu::Backends,
-) -> Result<wgpu::Adapter, RenderError> {
+async fn choose_adapter(instance: &wgpu::Instance, backends: wgpu::Backends) -> Result<wgpu::Adapter, RenderError> {
     let adapters = instance.enumerate_adapters(backends).await;
     for adapter in &adapters {
-        log::debug!(
-            "wgpu adapter found: {}",
-            describe_adapter(&adapter.get_info())
-        );
+        log::debug!("wgpu adapter found: {}", describe_adapter(&adapter.get_info()));
     }
     // Software first (deterministic pixels), then Vulkan before GL, then enumeration order.
     let rank = |adapter: &wgpu::Adapter| {

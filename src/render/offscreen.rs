@@ -61,10 +61,7 @@ impl RgbaImage {
     /// # Errors
     /// [`RenderError::Io`] if the file cannot be created, [`RenderError::Png`] if encoding fails.
     pub fn write_png(&self, path: &Path) -> Result<(), RenderError> {
-        let io_error = |source| RenderError::Io {
-            path: path.to_path_buf(),
-            source,
-        };
+        let io_error = |source| RenderError::Io { path: path.to_path_buf(), source };
         let file = std::fs::File::create(path).map_err(io_error)?;
         let mut buffered = std::io::BufWriter::new(file);
         self.write_png_to(&mut buffered)?;
@@ -103,11 +100,7 @@ impl OffscreenTarget {
         }
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen colour"),
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -122,13 +115,7 @@ impl OffscreenTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        Ok(Self {
-            texture,
-            view,
-            readback,
-            width,
-            height,
-        })
+        Ok(Self { texture, view, readback, width, height })
     }
 
     /// The view to use as a render pass colour attachment.
@@ -162,10 +149,7 @@ impl OffscreenTarget {
             view: &self.view,
             depth_slice: None,
             resolve_target: None,
-            ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(clear),
-                store: wgpu::StoreOp::Store,
-            },
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
         }
     }
 
@@ -175,15 +159,10 @@ impl OffscreenTarget {
     /// # Errors
     /// [`RenderError::Poll`], [`RenderError::Readback`] or [`RenderError::MapRange`] if the GPU
     /// cannot be waited for or the buffer cannot be mapped.
-    pub fn read_rgba(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<RgbaImage, RenderError> {
+    pub fn read_rgba(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<RgbaImage, RenderError> {
         let padded_row = padded_bytes_per_row(self.width);
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("offscreen readback"),
-        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen readback") });
         encoder.copy_texture_to_buffer(
             self.texture.as_image_copy(),
             wgpu::TexelCopyBufferInfo {
@@ -194,20 +173,15 @@ impl OffscreenTarget {
                     rows_per_image: Some(self.height),
                 },
             },
-            wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
-                depth_or_array_layers: 1,
-            },
+            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
         queue.submit([encoder.finish()]);
 
         let (sender, receiver) = std::sync::mpsc::channel();
-        self.readback
-            .map_async(wgpu::MapMode::Read, .., move |result| {
-                // The receiver only disappears if this function already returned with an error.
-                let _ = sender.send(result);
-            });
+        self.readback.map_async(wgpu::MapMode::Read, .., move |result| {
+            // The receiver only disappears if this function already returned with an error.
+            let _ = sender.send(result);
+        });
         device.poll(wgpu::PollType::wait_indefinitely())?;
         receiver.recv().map_err(|_| RenderError::Gpu {
             action: "reading back pixels",
@@ -223,11 +197,7 @@ impl OffscreenTarget {
             }
         }
         self.readback.unmap();
-        Ok(RgbaImage {
-            width: self.width,
-            height: self.height,
-            pixels,
-        })
+        Ok(RgbaImage { width: self.width, height: self.height, pixels })
     }
 }
 
@@ -238,11 +208,7 @@ impl OffscreenTarget {
 /// [`super::top_down::TopDownResources::register`] before rendering frames that use the view.
 #[must_use]
 pub fn egui_renderer(device: &wgpu::Device) -> egui_wgpu::Renderer {
-    egui_wgpu::Renderer::new(
-        device,
-        OFFSCREEN_FORMAT,
-        egui_wgpu::RendererOptions::default(),
-    )
+    egui_wgpu::Renderer::new(device, OFFSCREEN_FORMAT, egui_wgpu::RendererOptions::default())
 }
 
 /// The egui input for one off-screen frame that fills `target` at `pixels_per_point` physical
@@ -264,11 +230,7 @@ pub fn egui_raw_input(
         time: Some(time_s),
         ..Default::default()
     };
-    input
-        .viewports
-        .entry(egui::ViewportId::ROOT)
-        .or_default()
-        .native_pixels_per_point = Some(pixels_per_point);
+    input.viewports.entry(egui::ViewportId::ROOT).or_default().native_pixels_per_point = Some(pixels_per_point);
     input
 }
 
@@ -292,10 +254,7 @@ pub fn render_egui(
     clear: wgpu::Color,
 ) -> Result<RgbaImage, RenderError> {
     let pixels_per_point = output.pixels_per_point;
-    let screen = egui_wgpu::ScreenDescriptor {
-        size_in_pixels: [target.width(), target.height()],
-        pixels_per_point,
-    };
+    let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: [target.width(), target.height()], pixels_per_point };
     // Take the texture commands out of `output` at once: egui asserts (in debug builds) that no
     // `TexturesDelta` is dropped unapplied, even on an error path.
     let mut textures = std::mem::take(&mut output.textures_delta);
@@ -308,11 +267,8 @@ pub fn render_egui(
             renderer.update_texture(device, queue, id, delta);
         }
     }
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("offscreen egui"),
-    });
-    let callback_commands =
-        renderer.update_buffers(device, queue, &mut encoder, &primitives, &screen);
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen egui") });
+    let callback_commands = renderer.update_buffers(device, queue, &mut encoder, &primitives, &screen);
     {
         let mut pass = encoder
             .begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -331,10 +287,7 @@ pub fn render_egui(
         renderer.free_texture(id);
     }
     if let Some(error) = pollster::block_on(scope.pop()) {
-        return Err(RenderError::Gpu {
-            action: "rendering an egui frame off-screen",
-            message: error.to_string(),
-        });
+        return Err(RenderError::Gpu { action: "rendering an egui frame off-screen", message: error.to_string() });
     }
     target.read_rgba(device, queue)
 }

@@ -38,16 +38,11 @@ impl SolidUniforms {
     /// The uniforms for drawing into `target_format` with the given transform.
     #[must_use]
     pub fn new(clip_from_view: Mat4, target_format: wgpu::TextureFormat) -> Self {
-        Self {
-            clip_from_view,
-            linear_output: u32::from(target_format.is_srgb()),
-            _padding: [0; 3],
-        }
+        Self { clip_from_view, linear_output: u32::from(target_format.is_srgb()), _padding: [0; 3] }
     }
 }
 
-const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
-    wgpu::vertex_attr_array![0 => Float32x2, 1 => Unorm8x4];
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x2, 1 => Unorm8x4];
 
 /// Smallest vertex buffer a batch allocates, in vertices.
 const MIN_VERTEX_CAPACITY: u64 = 1024;
@@ -120,11 +115,7 @@ impl SolidPipeline {
             multiview_mask: None,
             cache: None,
         });
-        Self {
-            pipeline,
-            bind_group_layout,
-            target_format,
-        }
+        Self { pipeline, bind_group_layout, target_format }
     }
 
     /// The colour format this pipeline draws into.
@@ -158,10 +149,7 @@ impl SolidBatch {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("solid"),
             layout: &pipeline.bind_group_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform_buffer.as_entire_binding(),
-            }],
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform_buffer.as_entire_binding() }],
         });
         Self {
             uniform_buffer,

@@ -92,10 +92,7 @@ pub struct Camera {
 
 impl Default for Camera {
     fn default() -> Self {
-        Self {
-            center_m: [0.0, 0.0],
-            metres_per_px: 0.05,
-        }
+        Self { center_m: [0.0, 0.0], metres_per_px: 0.05 }
     }
 }
 
@@ -133,10 +130,7 @@ impl Camera {
             Self::default().metres_per_px
         };
         let finite_or_zero = |v: f64| if v.is_finite() { v } else { 0.0 };
-        Self {
-            center_m: self.center_m.map(finite_or_zero),
-            metres_per_px,
-        }
+        Self { center_m: self.center_m.map(finite_or_zero), metres_per_px }
     }
 
     /// The grid for this zoom: the finest of 0.1, 0.5, 1, 5, 10, 50, ... m whose lines are at
@@ -156,10 +150,7 @@ impl Camera {
     pub fn scale_bar(&self, max_length_px: f32) -> ScaleBar {
         let metres_per_px = self.sanitized().metres_per_px;
         let max_m = f64::from(max_length_px.max(1.0)) * metres_per_px;
-        let length_m = nice_steps(&[1.0, 2.0, 5.0], 1e-3)
-            .take_while(|&s| s <= max_m)
-            .last()
-            .unwrap_or(1e-3);
+        let length_m = nice_steps(&[1.0, 2.0, 5.0], 1e-3).take_while(|&s| s <= max_m).last().unwrap_or(1e-3);
         let label = if length_m >= 1000.0 {
             format!("{} km", length_m / 1000.0)
         } else if length_m >= 1.0 {
@@ -169,11 +160,7 @@ impl Camera {
         } else {
             format!("{} mm", (length_m * 1000.0).round())
         };
-        ScaleBar {
-            length_m,
-            length_px: (length_m / metres_per_px) as f32,
-            label,
-        }
+        ScaleBar { length_m, length_px: (length_m / metres_per_px) as f32, label }
     }
 
     /// This camera moved so the picture follows a pointer drag of `delta_px` on screen.
@@ -182,10 +169,7 @@ impl Camera {
         let camera = self.sanitized();
         let m = camera.metres_per_px;
         Self {
-            center_m: [
-                camera.center_m[0] + f64::from(delta_px.y) * m,
-                camera.center_m[1] - f64::from(delta_px.x) * m,
-            ],
+            center_m: [camera.center_m[0] + f64::from(delta_px.y) * m, camera.center_m[1] - f64::from(delta_px.x) * m],
             ..camera
         }
     }
@@ -199,17 +183,10 @@ impl Camera {
             return camera;
         }
         let anchor_m = screen_px_to_world(&camera, viewport, anchor);
-        let zoomed = Self {
-            metres_per_px: camera.metres_per_px / factor,
-            ..camera
-        }
-        .sanitized();
+        let zoomed = Self { metres_per_px: camera.metres_per_px / factor, ..camera }.sanitized();
         let moved_m = screen_px_to_world(&zoomed, viewport, anchor);
         Self {
-            center_m: [
-                zoomed.center_m[0] + anchor_m[0] - moved_m[0],
-                zoomed.center_m[1] + anchor_m[1] - moved_m[1],
-            ],
+            center_m: [zoomed.center_m[0] + anchor_m[0] - moved_m[0], zoomed.center_m[1] + anchor_m[1] - moved_m[1]],
             ..zoomed
         }
     }
@@ -232,10 +209,7 @@ pub fn world_to_screen_px(camera: &Camera, viewport: egui::Rect, point_m: [f64; 
     let dx_m = point_m[0] - camera.center_m[0];
     let dy_m = point_m[1] - camera.center_m[1];
     let c = viewport.center();
-    egui::pos2(
-        c.x + (dy_m / camera.metres_per_px) as f32,
-        c.y - (dx_m / camera.metres_per_px) as f32,
-    )
+    egui::pos2(c.x + (dy_m / camera.metres_per_px) as f32, c.y - (dx_m / camera.metres_per_px) as f32)
 }
 
 /// The world point (X, Y in metres) under the screen position `pos` (in the units of `viewport`);
@@ -262,10 +236,7 @@ pub struct ArrowScales {
 
 impl Default for ArrowScales {
     fn default() -> Self {
-        Self {
-            force_n_per_m: 2000.0,
-            speed_mps_per_m: 5.0,
-        }
+        Self { force_n_per_m: 2000.0, speed_mps_per_m: 5.0 }
     }
 }
 
@@ -345,17 +316,11 @@ pub struct TopDownScene {
 /// Pure CPU work: the GPU only rasterises the result.
 pub fn tessellate(scene: &TopDownScene, viewport_size_px: [f32; 2], out: &mut Vec<SolidVertex>) {
     let camera = scene.camera.sanitized();
-    let mut mesh = Mesh {
-        out,
-        metres_per_px: camera.metres_per_px as f32,
-    };
+    let mut mesh = Mesh { out, metres_per_px: camera.metres_per_px as f32 };
     // Half the viewport in world metres: X is vertical on screen, Y horizontal.
     let half_m = Vec2::new(viewport_size_px[1], viewport_size_px[0]) * 0.5 * mesh.metres_per_px;
     let margin_m = 2.0 * mesh.metres_per_px;
-    let view = View {
-        center_m: camera.center_m,
-        half_m: half_m + Vec2::splat(margin_m),
-    };
+    let view = View { center_m: camera.center_m, half_m: half_m + Vec2::splat(margin_m) };
 
     mesh.quad(
         [
@@ -376,11 +341,7 @@ pub fn tessellate(scene: &TopDownScene, viewport_size_px: [f32; 2], out: &mut Ve
         let centre = view.local(cone);
         if view.contains(centre, 1.0) {
             let radius = CONE_RADIUS_M.max(CONE_MIN_RADIUS_PX * mesh.metres_per_px);
-            mesh.disc(
-                centre,
-                radius + mesh.metres_per_px,
-                rgba8(palette::CONE_RING),
-            );
+            mesh.disc(centre, radius + mesh.metres_per_px, rgba8(palette::CONE_RING));
             mesh.disc(centre, radius, rgba8(palette::CONE));
         }
     }
@@ -404,10 +365,7 @@ struct View {
 impl View {
     /// A world point relative to the camera centre, narrowed to f32 only after the subtraction.
     fn local(&self, point_m: [f64; 2]) -> Vec2 {
-        Vec2::new(
-            (point_m[0] - self.center_m[0]) as f32,
-            (point_m[1] - self.center_m[1]) as f32,
-        )
+        Vec2::new((point_m[0] - self.center_m[0]) as f32, (point_m[1] - self.center_m[1]) as f32)
     }
 
     /// Whether `p` lies within the view grown by `margin_m` on each side.
@@ -428,10 +386,9 @@ fn grid(mesh: &mut Mesh<'_>, camera: &Camera, view: &View) {
     let spacing = camera.grid_spacing_m();
     let width = 1.0;
     // Major lines after minor ones, so they win where they coincide.
-    for (step_m, colour, only_major) in [
-        (spacing.minor_m, palette::GRID_MINOR, false),
-        (spacing.major_m, palette::GRID_MAJOR, true),
-    ] {
+    for (step_m, colour, only_major) in
+        [(spacing.minor_m, palette::GRID_MINOR, false), (spacing.major_m, palette::GRID_MAJOR, true)]
+    {
         let colour = rgba8(colour);
         for axis in 0..2 {
             let centre = camera.center_m[axis];
@@ -475,9 +432,7 @@ fn trail_lines(mesh: &mut Mesh<'_>, view: &View, trail: &Trail) {
         if !p.is_finite() {
             continue;
         }
-        let far_enough = kept
-            .last()
-            .is_none_or(|last| last.distance_squared(p) >= min_step_m * min_step_m);
+        let far_enough = kept.last().is_none_or(|last| last.distance_squared(p) >= min_step_m * min_step_m);
         if far_enough || i + 1 == count {
             kept.push(p);
         }
@@ -584,20 +539,8 @@ fn car_body(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing) {
     let half_len = (TIRE_DIAMETER_M * 0.5) as f32;
     let half_tire_width = (TIRE_WIDTH_M * 0.5) as f32;
     for side in [-1.0, 1.0] {
-        mesh.oriented_rect(
-            frame.at(a, side * half_track),
-            front_dir,
-            half_len,
-            half_tire_width,
-            tire,
-        );
-        mesh.oriented_rect(
-            frame.at(-b, side * half_track),
-            frame.forward,
-            half_len,
-            half_tire_width,
-            tire,
-        );
+        mesh.oriented_rect(frame.at(a, side * half_track), front_dir, half_len, half_tire_width, tire);
+        mesh.oriented_rect(frame.at(-b, side * half_track), frame.forward, half_len, half_tire_width, tire);
     }
 }
 
@@ -606,10 +549,8 @@ fn axle_arrows(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing, scales: &Arro
     if !frame.cg.is_finite() {
         return;
     }
-    let axles = [
-        (car.a_m as f32, car.psi_rad + car.steer_rad, &car.front),
-        (-(car.b_m as f32), car.psi_rad, &car.rear),
-    ];
+    let axles =
+        [(car.a_m as f32, car.psi_rad + car.steer_rad, &car.front), (-(car.b_m as f32), car.psi_rad, &car.rear)];
     // Strokes are collected so that all halos go under all strokes of this car.
     let mut strokes: Vec<Stroke> = Vec::with_capacity(6);
     for (ahead_m, wheel_heading_rad, arrows) in axles {
@@ -708,10 +649,7 @@ struct Mesh<'a> {
 impl Mesh<'_> {
     fn triangle(&mut self, a: Vec2, b: Vec2, c: Vec2, colour: [u8; 4]) {
         for p in [a, b, c] {
-            self.out.push(SolidVertex {
-                position_m: p.to_array(),
-                colour,
-            });
+            self.out.push(SolidVertex { position_m: p.to_array(), colour });
         }
     }
 
@@ -723,25 +661,10 @@ impl Mesh<'_> {
     }
 
     /// A rectangle centred on `centre`, its length along the unit vector `along`.
-    fn oriented_rect(
-        &mut self,
-        centre: Vec2,
-        along: Vec2,
-        half_length: f32,
-        half_width: f32,
-        colour: [u8; 4],
-    ) {
+    fn oriented_rect(&mut self, centre: Vec2, along: Vec2, half_length: f32, half_width: f32, colour: [u8; 4]) {
         let l = along * half_length;
         let w = Vec2::new(-along.y, along.x) * half_width;
-        self.quad(
-            [
-                centre - l - w,
-                centre + l - w,
-                centre + l + w,
-                centre - l + w,
-            ],
-            colour,
-        );
+        self.quad([centre - l - w, centre + l - w, centre + l + w, centre - l + w], colour);
     }
 
     /// A straight line `width_px` wide, with square-cut ends.
@@ -750,13 +673,7 @@ impl Mesh<'_> {
             return;
         };
         let half_width = 0.5 * width_px * self.metres_per_px;
-        self.oriented_rect(
-            (a + b) * 0.5,
-            along,
-            0.5 * a.distance(b),
-            half_width,
-            colour,
-        );
+        self.oriented_rect((a + b) * 0.5, along, 0.5 * a.distance(b), half_width, colour);
     }
 
     /// A polyline `width_px` wide with mitred joins (the mitre limited to twice the width) and
@@ -773,11 +690,7 @@ impl Mesh<'_> {
         }
         // Offset of the outline from each point: the mitre vector times its length.
         let offset_at = |i: usize| -> Vec2 {
-            let before = if i > 0 {
-                normal_of(i - 1)
-            } else {
-                normal_of(0)
-            };
+            let before = if i > 0 { normal_of(i - 1) } else { normal_of(0) };
             let after = if i < segments { normal_of(i) } else { before };
             let Some(mitre) = (before + after).try_normalize() else {
                 return after * half_width;
@@ -786,22 +699,12 @@ impl Mesh<'_> {
             mitre * (half_width / cos)
         };
         // Square caps: the ends reach half a width beyond the first and last points.
-        let cap = |i: usize, towards: usize| {
-            (points[i] - points[towards]).normalize_or_zero() * half_width
-        };
+        let cap = |i: usize, towards: usize| (points[i] - points[towards]).normalize_or_zero() * half_width;
         let mut previous = offset_at(0);
         for i in 0..segments {
             let next = offset_at(i + 1);
-            let a = if i == 0 {
-                points[0] + cap(0, 1)
-            } else {
-                points[i]
-            };
-            let b = if i + 1 == segments {
-                points[i + 1] + cap(i + 1, i)
-            } else {
-                points[i + 1]
-            };
+            let a = if i == 0 { points[0] + cap(0, 1) } else { points[i] };
+            let b = if i + 1 == segments { points[i + 1] + cap(i + 1, i) } else { points[i + 1] };
             self.quad([a - previous, b - next, b + next, a + previous], colour);
             previous = next;
         }
@@ -836,17 +739,9 @@ impl Mesh<'_> {
     }
 
     /// A circular sector from heading `start_rad` sweeping `sweep_rad` (either sign).
-    fn wedge(
-        &mut self,
-        centre: Vec2,
-        radius: f32,
-        start_rad: f64,
-        sweep_rad: f64,
-        colour: [u8; 4],
-    ) {
+    fn wedge(&mut self, centre: Vec2, radius: f32, start_rad: f64, sweep_rad: f64, colour: [u8; 4]) {
         let steps = ((sweep_rad.abs() / 0.08).ceil() as usize).clamp(1, 48);
-        let point =
-            |i: usize| centre + direction(start_rad + sweep_rad * i as f64 / steps as f64) * radius;
+        let point = |i: usize| centre + direction(start_rad + sweep_rad * i as f64 / steps as f64) * radius;
         for i in 0..steps {
             self.triangle(centre, point(i), point(i + 1), colour);
         }
@@ -874,12 +769,7 @@ fn mix_rgb(from: [f32; 4], to: [f32; 4], t: f32) -> [f32; 4] {
 /// `viewport` (in egui points) on a screen of `screen_size_px` physical pixels at
 /// `pixels_per_point`, exactly as [`world_to_screen_px`] does.
 #[must_use]
-pub fn clip_from_view(
-    camera: &Camera,
-    viewport: egui::Rect,
-    screen_size_px: [u32; 2],
-    pixels_per_point: f32,
-) -> Mat4 {
+pub fn clip_from_view(camera: &Camera, viewport: egui::Rect, screen_size_px: [u32; 2], pixels_per_point: f32) -> Mat4 {
     let camera = camera.sanitized();
     let [w, h] = screen_size_px.map(|s| s.max(1) as f32);
     let p = pixels_per_point;
@@ -909,24 +799,14 @@ impl TopDownResources {
     /// Resources for drawing into targets of `target_format`.
     #[must_use]
     pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
-        Self {
-            pipeline: SolidPipeline::new(device, target_format),
-            views: HashMap::new(),
-            scratch: Vec::new(),
-        }
+        Self { pipeline: SolidPipeline::new(device, target_format), views: HashMap::new(), scratch: Vec::new() }
     }
 
     /// Inserts the resources into an egui renderer's `callback_resources`, where
     /// [`top_down_callback`] finds them. `target_format` must be the renderer's output format
     /// ([`OFFSCREEN_FORMAT`] for [`super::offscreen::egui_renderer`]).
-    pub fn register(
-        renderer: &mut egui_wgpu::Renderer,
-        device: &wgpu::Device,
-        target_format: wgpu::TextureFormat,
-    ) {
-        renderer
-            .callback_resources
-            .insert(Self::new(device, target_format));
+    pub fn register(renderer: &mut egui_wgpu::Renderer, device: &wgpu::Device, target_format: wgpu::TextureFormat) {
+        renderer.callback_resources.insert(Self::new(device, target_format));
     }
 
     /// [`Self::register`] for eframe: call once from the app's constructor with
@@ -936,11 +816,7 @@ impl TopDownResources {
     /// (`NativeOptions::depth_buffer = 0`, `multisampling = 0`); changing those would make wgpu
     /// reject the view's draw call.
     pub fn register_with_eframe(render_state: &egui_wgpu::RenderState) {
-        Self::register(
-            &mut render_state.renderer.write(),
-            &render_state.device,
-            render_state.target_format,
-        );
+        Self::register(&mut render_state.renderer.write(), &render_state.device, render_state.target_format);
     }
 
     /// Tessellates `scene` for the view `view_id` filling `viewport` (egui points) and uploads it.
@@ -954,37 +830,20 @@ impl TopDownResources {
         screen: &egui_wgpu::ScreenDescriptor,
     ) {
         self.scratch.clear();
-        tessellate(
-            scene,
-            [viewport.width(), viewport.height()],
-            &mut self.scratch,
-        );
+        tessellate(scene, [viewport.width(), viewport.height()], &mut self.scratch);
         let uniforms = SolidUniforms::new(
-            clip_from_view(
-                &scene.camera,
-                viewport,
-                screen.size_in_pixels,
-                screen.pixels_per_point,
-            ),
+            clip_from_view(&scene.camera, viewport, screen.size_in_pixels, screen.pixels_per_point),
             self.pipeline.target_format(),
         );
         let pipeline = &self.pipeline;
-        let batch = self
-            .views
-            .entry(view_id)
-            .or_insert_with(|| SolidBatch::new(device, pipeline));
+        let batch = self.views.entry(view_id).or_insert_with(|| SolidBatch::new(device, pipeline));
         batch.upload(device, queue, &uniforms, &self.scratch);
     }
 
     /// Draws what [`Self::prepare_view`] uploaded for `view_id`. Sets the viewport to the whole
     /// `screen_size_px` (the transform already places the view); the caller's scissor rectangle
     /// clips it.
-    pub fn paint_view(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        view_id: egui::Id,
-        screen_size_px: [u32; 2],
-    ) {
+    pub fn paint_view(&self, pass: &mut wgpu::RenderPass<'_>, view_id: egui::Id, screen_size_px: [u32; 2]) {
         let Some(batch) = self.views.get(&view_id) else {
             return;
         };
@@ -1007,19 +866,14 @@ impl TopDownResources {
         scene: &TopDownScene,
     ) -> Result<RgbaImage, RenderError> {
         let size = [target.width(), target.height()];
-        let viewport =
-            egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(size[0] as f32, size[1] as f32));
-        let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: size,
-            pixels_per_point: 1.0,
-        };
+        let viewport = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(size[0] as f32, size[1] as f32));
+        let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: size, pixels_per_point: 1.0 };
         let id = egui::Id::NULL;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         self.prepare_view(device, queue, id, scene, viewport, &screen);
         let [r, g, b, a] = palette::GROUND.map(f64::from);
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("top-down offscreen"),
-        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("top-down offscreen") });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("top-down offscreen"),
@@ -1075,18 +929,9 @@ impl egui_wgpu::CallbackTrait for TopDownCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(resources) = resources.get_mut::<TopDownResources>() {
-            resources.prepare_view(
-                device,
-                queue,
-                self.view_id,
-                &self.scene,
-                self.viewport,
-                screen,
-            );
+            resources.prepare_view(device, queue, self.view_id, &self.scene, self.viewport, screen);
         } else {
-            log::error!(
-                "top-down view not drawn: TopDownResources were never registered with the egui renderer"
-            );
+            log::error!("top-down view not drawn: TopDownResources were never registered with the egui renderer");
         }
         Vec::new()
     }
@@ -1107,19 +952,8 @@ impl egui_wgpu::CallbackTrait for TopDownCallback {
 /// `ui.painter().add(top_down_callback(id, rect, scene))`. `view_id` tells views apart when there
 /// are several (e.g. `ui.scope_id().with("top-down")`); [`TopDownResources`] must be registered.
 #[must_use]
-pub fn top_down_callback(
-    view_id: egui::Id,
-    rect: egui::Rect,
-    scene: TopDownScene,
-) -> egui::PaintCallback {
-    egui_wgpu::Callback::new_paint_callback(
-        rect,
-        TopDownCallback {
-            view_id,
-            viewport: rect,
-            scene,
-        },
-    )
+pub fn top_down_callback(view_id: egui::Id, rect: egui::Rect, scene: TopDownScene) -> egui::PaintCallback {
+    egui_wgpu::Callback::new_paint_callback(rect, TopDownCallback { view_id, viewport: rect, scene })
 }
 
 #[cfg(test)]
@@ -1132,10 +966,7 @@ mod tests {
 
     #[test]
     fn axes_follow_sae_world_x_up_world_y_right() {
-        let camera = Camera {
-            center_m: [100.0, -50.0],
-            metres_per_px: 0.1,
-        };
+        let camera = Camera { center_m: [100.0, -50.0], metres_per_px: 0.1 };
         let c = viewport().center();
         assert_eq!(world_to_screen_px(&camera, viewport(), camera.center_m), c);
         // 1 m north (+X) is 10 px up; 1 m east (+Y) is 10 px right.
@@ -1147,29 +978,16 @@ mod tests {
 
     #[test]
     fn screen_to_world_inverts_world_to_screen() {
-        let camera = Camera {
-            center_m: [12_345.5, -678.25],
-            metres_per_px: 0.037,
-        };
+        let camera = Camera { center_m: [12_345.5, -678.25], metres_per_px: 0.037 };
         for p in [[12_340.0, -670.0], [12_350.0, -680.5], [12_345.5, -678.25]] {
-            let back = screen_px_to_world(
-                &camera,
-                viewport(),
-                world_to_screen_px(&camera, viewport(), p),
-            );
-            assert!(
-                (back[0] - p[0]).abs() < 1e-3 && (back[1] - p[1]).abs() < 1e-3,
-                "{p:?} -> {back:?}"
-            );
+            let back = screen_px_to_world(&camera, viewport(), world_to_screen_px(&camera, viewport(), p));
+            assert!((back[0] - p[0]).abs() < 1e-3 && (back[1] - p[1]).abs() < 1e-3, "{p:?} -> {back:?}");
         }
     }
 
     #[test]
     fn clip_transform_matches_world_to_screen_at_any_scale() {
-        let camera = Camera {
-            center_m: [5.0, 7.0],
-            metres_per_px: 0.05,
-        };
+        let camera = Camera { center_m: [5.0, 7.0], metres_per_px: 0.05 };
         let screen = [1000, 800];
         let ppp = 2.0;
         let clip = clip_from_view(&camera, viewport(), screen, ppp);
@@ -1177,85 +995,36 @@ mod tests {
             let points = world_to_screen_px(&camera, viewport(), p);
             let local = Vec4::new((p[0] - 5.0) as f32, (p[1] - 7.0) as f32, 0.0, 1.0);
             let ndc = clip * local;
-            let px = egui::pos2(
-                (ndc.x + 1.0) * 0.5 * screen[0] as f32,
-                (1.0 - ndc.y) * 0.5 * screen[1] as f32,
-            );
-            assert!(
-                (px - points * ppp).length() < 1e-3,
-                "{p:?}: gpu {px:?} vs {:?}",
-                points * ppp
-            );
+            let px = egui::pos2((ndc.x + 1.0) * 0.5 * screen[0] as f32, (1.0 - ndc.y) * 0.5 * screen[1] as f32);
+            assert!((px - points * ppp).length() < 1e-3, "{p:?}: gpu {px:?} vs {:?}", points * ppp);
         }
     }
 
     #[test]
     fn grid_spacing_grows_with_zoom_out() {
-        let at = |metres_per_px| {
-            Camera {
-                metres_per_px,
-                ..Camera::default()
-            }
-            .grid_spacing_m()
-        };
-        assert_eq!(
-            at(0.05),
-            GridSpacing {
-                minor_m: 1.0,
-                major_m: 5.0
-            }
-        );
-        assert_eq!(
-            at(0.2),
-            GridSpacing {
-                minor_m: 5.0,
-                major_m: 10.0
-            }
-        );
-        assert_eq!(
-            at(0.6),
-            GridSpacing {
-                minor_m: 10.0,
-                major_m: 50.0
-            }
-        );
-        assert_eq!(
-            at(0.005),
-            GridSpacing {
-                minor_m: 0.1,
-                major_m: 0.5
-            }
-        );
+        let at = |metres_per_px| Camera { metres_per_px, ..Camera::default() }.grid_spacing_m();
+        assert_eq!(at(0.05), GridSpacing { minor_m: 1.0, major_m: 5.0 });
+        assert_eq!(at(0.2), GridSpacing { minor_m: 5.0, major_m: 10.0 });
+        assert_eq!(at(0.6), GridSpacing { minor_m: 10.0, major_m: 50.0 });
+        assert_eq!(at(0.005), GridSpacing { minor_m: 0.1, major_m: 0.5 });
     }
 
     #[test]
     fn scale_bar_is_round_and_fits() {
-        let camera = Camera {
-            metres_per_px: 0.05,
-            ..Camera::default()
-        };
+        let camera = Camera { metres_per_px: 0.05, ..Camera::default() };
         let bar = camera.scale_bar(120.0);
         assert_eq!(bar.length_m, 5.0);
         assert_eq!(bar.length_px, 100.0);
         assert_eq!(bar.label, "5 m");
-        let far = Camera {
-            metres_per_px: 20.0,
-            ..camera
-        };
+        let far = Camera { metres_per_px: 20.0, ..camera };
         assert_eq!(far.scale_bar(150.0).label, "2 km");
-        let near = Camera {
-            metres_per_px: 0.002,
-            ..camera
-        };
+        let near = Camera { metres_per_px: 0.002, ..camera };
         assert_eq!(near.scale_bar(150.0).label, "20 cm");
     }
 
     #[test]
     fn zoom_keeps_the_point_under_the_pointer() {
-        let camera = Camera {
-            center_m: [3.0, 4.0],
-            metres_per_px: 0.1,
-        };
+        let camera = Camera { center_m: [3.0, 4.0], metres_per_px: 0.1 };
         let anchor = egui::pos2(100.0, 80.0);
         let before = screen_px_to_world(&camera, viewport(), anchor);
         let zoomed = camera.zoomed_about(viewport(), anchor, 2.0);
@@ -1276,15 +1045,9 @@ mod tests {
     #[test]
     fn bad_camera_values_do_not_break_tessellation() {
         let scene = TopDownScene {
-            camera: Camera {
-                center_m: [f64::NAN, 1e300],
-                metres_per_px: -1.0,
-            },
+            camera: Camera { center_m: [f64::NAN, 1e300], metres_per_px: -1.0 },
             grid: true,
-            trails: vec![Trail {
-                points_m: vec![[0.0, 0.0], [f64::INFINITY, 1.0], [1.0, 1.0]],
-                colour: [1.0; 4],
-            }],
+            trails: vec![Trail { points_m: vec![[0.0, 0.0], [f64::INFINITY, 1.0], [1.0, 1.0]], colour: [1.0; 4] }],
             ..Default::default()
         };
         let mut out = Vec::new();
