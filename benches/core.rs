@@ -2,7 +2,7 @@
 //! and the linear step at 100 km/h), one RK4 step of each model (the live thread's unit of work), and the
 //! Bode data of the six transfer functions at 1000 frequencies. `benches/compare.sh` runs these beside
 //! `benches/scipy_baseline.py` (the same work in numpy/scipy) and prints the ratios.
-#![allow(missing_docs)]
+#![allow(missing_docs, clippy::unwrap_used)]
 
 use std::hint::black_box;
 

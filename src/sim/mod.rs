@@ -5,9 +5,12 @@
 
 mod input;
 pub mod integrate;
+pub mod live;
 mod simulation;
 mod slalom;
 mod summary;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod thread;
 
 pub use input::{HistoryError, InputComponent, InputSpec, SteerHistory, SteerProfile, SteerShape};
 pub use integrate::{Flow, Rk23Request, Rk23Stats, Tolerances};

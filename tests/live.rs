@@ -1,0 +1,145 @@
+//! The live run and its thread: the trace of a scripted input equals an offline run bit for bit, whether
+//! stepped by the native `sim` thread or frame by frame as the browser does; commands land between steps.
+
+// A panic in a test is a failed test, not a crashed user session.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::time::Duration;
+
+use yawlab::model::{Model, ModelKind, VehicleParams, kmh_to_mps};
+use yawlab::sim::live::{Batch, Command, LIVE_DT_S, LiveRun, ModelChoice};
+use yawlab::sim::thread::{Event, SimThread};
+use yawlab::sim::{InputSpec, Sample, Simulation, SteerProfile, SteerShape};
+
+fn scripted() -> (VehicleParams, InputSpec) {
+    (
+        VehicleParams::thesis_sedan().with_speed_mps(kmh_to_mps(130.0)),
+        InputSpec::steer(SteerProfile::thesis(SteerShape::RampSquare)),
+    )
+}
+
+/// The offline reference: one `Simulation` stepped 1 ms at a time, `n` steps, samples including t = 0.
+fn offline(kind: ModelKind, n: usize) -> Vec<Sample> {
+    let (params, input) = scripted();
+    let mut sim = Simulation::new(Model::new(kind, &params).unwrap(), input);
+    let mut out = vec![sim.sample()];
+    for _ in 0..n {
+        sim.step(LIVE_DT_S);
+        out.push(sim.sample());
+    }
+    out
+}
+
+fn collect(batches: &[Batch], kind: ModelKind) -> Vec<Sample> {
+    batches.iter().flat_map(|b| b.samples(kind).iter().copied()).collect()
+}
+
+#[test]
+fn the_sim_thread_trace_equals_an_offline_run_bit_for_bit() {
+    let (params, input) = scripted();
+    let run = LiveRun::new(params, input, ModelChoice::Both).unwrap();
+    let thread = SimThread::spawn(run, || {}).unwrap();
+    assert!(thread.send(Command::SetTimeScale(4.0)));
+    let mut batches = Vec::new();
+    while batches.last().is_none_or(|b: &Batch| b.status.t_s < 2.0) {
+        match thread.recv_timeout(Duration::from_secs(10)).expect("the thread sends batches") {
+            Event::Batch(b) => batches.push(b),
+            Event::Refused(e) => panic!("{e}"),
+        }
+    }
+    for kind in [ModelKind::Linear, ModelKind::Nonlinear] {
+        let live = collect(&batches, kind);
+        let reference = offline(kind, live.len() - 1);
+        assert!(live.len() > 2000, "{}", live.len());
+        assert_eq!(live, reference, "{kind:?}");
+    }
+}
+
+#[test]
+fn frame_by_frame_stepping_equals_the_thread_and_the_offline_run() {
+    // The browser steps the same LiveRun from the frame callback with the page's elapsed time; uneven
+    // frames (16.7 ms, a 40 ms hitch, 7 ms) change how many steps a frame takes, never the steps.
+    let (params, input) = scripted();
+    let mut run = LiveRun::new(params, input, ModelChoice::Both).unwrap();
+    let frames = [0.0167, 0.0401, 0.007, 0.0167, 0.0333];
+    let mut batches = Vec::new();
+    let mut i = 0;
+    while run.status().t_s < 2.0 {
+        run.advance(frames[i % frames.len()]);
+        batches.push(run.take_batch());
+        i += 1;
+    }
+    for kind in [ModelKind::Linear, ModelKind::Nonlinear] {
+        let live = collect(&batches, kind);
+        assert_eq!(live, offline(kind, live.len() - 1), "{kind:?}");
+    }
+    // Wall time is honoured: the simulated time equals the sum of the frames to within one step.
+    let wall: f64 = (0..i).map(|k| frames[k % frames.len()]).sum();
+    assert!((run.status().t_s - wall).abs() <= LIVE_DT_S, "{} vs {wall}", run.status().t_s);
+}
+
+#[test]
+fn commands_apply_between_steps_and_restarts_bump_the_generation() {
+    let (params, input) = scripted();
+    let mut run = LiveRun::new(params.clone(), input, ModelChoice::Linear).unwrap();
+    for _ in 0..10 {
+        run.advance(0.05);
+    }
+    let before = run.take_batch();
+    assert_eq!(before.linear.len(), 501);
+    // A new speed from now on: the state carries on, the next step uses the new model.
+    let faster = params.with_speed_mps(kmh_to_mps(60.0));
+    run.apply(Command::SetVehicle(Box::new(faster.clone()))).unwrap();
+    run.advance(LIVE_DT_S);
+    let after = run.take_batch();
+    let mut reference = Simulation::new(Model::new(ModelKind::Linear, &params).unwrap(), scripted().1);
+    for _ in 0..500 {
+        reference.step(LIVE_DT_S);
+    }
+    reference.set_model(Model::new(ModelKind::Linear, &faster).unwrap());
+    reference.step(LIVE_DT_S);
+    assert_eq!(after.linear, vec![reference.sample()]);
+    // An invalid vehicle is refused and changes nothing.
+    let bad = VehicleParams { mass_kg: -1.0, ..faster };
+    assert!(run.apply(Command::SetVehicle(Box::new(bad))).is_err());
+    // Pause holds time; single steps advance it by exactly one step each.
+    run.apply(Command::SetPaused(true)).unwrap();
+    let t = run.status().t_s;
+    assert_eq!(run.advance(1.0), 0);
+    run.apply(Command::Step(3)).unwrap();
+    assert!((run.status().t_s - t - 3.0 * LIVE_DT_S).abs() < 1e-12);
+    // Reset: a new generation that starts at rest at t = 0.
+    let g = run.generation();
+    run.apply(Command::Reset).unwrap();
+    let b = run.take_batch();
+    assert_eq!(b.generation, g + 1);
+    assert_eq!(b.linear.len(), 1);
+    assert_eq!(b.linear[0].t_s, 0.0);
+    assert_eq!(b.linear[0].r_radps, 0.0);
+    // Both models run on the same input after SetModels.
+    run.apply(Command::SetModels(ModelChoice::Both)).unwrap();
+    run.apply(Command::SetPaused(false)).unwrap();
+    run.advance(0.1);
+    let b = run.take_batch();
+    assert_eq!(b.linear.len(), b.nonlinear.len());
+    // The time scale is clamped to 0.1x-4x.
+    run.apply(Command::SetTimeScale(100.0)).unwrap();
+    assert_eq!(run.status().time_scale, 4.0);
+}
+
+#[test]
+fn a_stalled_caller_skips_ahead_instead_of_bursting() {
+    let (params, input) = scripted();
+    let mut run = LiveRun::new(params, input, ModelChoice::Linear).unwrap();
+    let steps = run.advance(10.0);
+    assert_eq!(steps, 250, "at most 0.25 s of simulation per call");
+    assert!((run.status().skipped_s - 9.75).abs() < 1e-9);
+}
+
+#[test]
+fn dropping_the_handle_stops_the_thread() {
+    let (params, input) = scripted();
+    let thread = SimThread::spawn(LiveRun::new(params, input, ModelChoice::Linear).unwrap(), || {}).unwrap();
+    assert!(thread.recv_timeout(Duration::from_secs(5)).is_some());
+    drop(thread); // joins; the test would hang here if the loop did not end
+}
