@@ -45,7 +45,7 @@ fn bode(c: &mut Criterion) {
     let analysis = LinearAnalysis::new(&sedan_at(100.0)).unwrap();
     let freqs = log_frequencies_hz(0.1, 100.0, 1000);
     c.bench_function("bode/six_tfs_1000_freqs", |b| {
-        b.iter(|| bode_all(black_box(&analysis), &Tf::SIX, black_box(&freqs)))
+        b.iter(|| bode_all(black_box(&analysis), &Tf::SIX, black_box(&freqs)));
     });
 }
 
