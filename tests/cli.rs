@@ -311,3 +311,24 @@ fn steer_profiles_follow_steer_angle_m() {
     assert_eq!(SteerProfile::thesis(SteerShape::Step).at(0.0), d0);
     assert!((SteerProfile::thesis(SteerShape::RampStep).at(0.05) - 0.25 * d0).abs() < 1e-15);
 }
+
+#[test]
+fn fit_recovers_the_curve_behind_its_points() {
+    // Points from Table 3.1's normalised curve (B1 0.5835, C1 1.7166, D1 1.0005, E1 0.2517), written as
+    // the thesis' TireSlip.dat would hold them: two columns, t and y.
+    let curve = yawlab::tire::RadtMagicParams::thesis_table_3_1().curve();
+    let mut text = String::from("t,y\n");
+    for i in 0..=30 {
+        let t = f64::from(i) * 0.3;
+        text.push_str(&format!("{t},{}\n", curve.eval(t)));
+    }
+    let path = std::env::temp_dir().join(format!("yawlab-fit-{}.csv", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    let out = ok(&["fit", path.to_str().unwrap()]);
+    for (name, value) in [("B", 0.5835), ("C", 1.7166), ("D", 1.0005), ("E", 0.2517)] {
+        assert!(out.contains(&format!("{name} = {value:.6}")), "{out}");
+    }
+    std::fs::write(&path, "t,y\n0,0\n1,x\n").unwrap();
+    assert!(fails(&["fit", path.to_str().unwrap()]).contains(":3"));
+    std::fs::remove_file(&path).ok();
+}
