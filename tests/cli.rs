@@ -332,3 +332,17 @@ fn fit_recovers_the_curve_behind_its_points() {
     assert!(fails(&["fit", path.to_str().unwrap()]).contains(":3"));
     std::fs::remove_file(&path).ok();
 }
+
+#[test]
+fn tire_curve_starts_on_the_linear_tire_and_saturates_at_the_friction_limit() {
+    let (header, rows) = csv(&ok(&["tire", "--max-slip-deg", "20", "--points", "201", "--csv", "-"]));
+    assert_eq!(header, ["slip_deg", "fy_front_n", "fy_front_linear_n", "fy_rear_n", "fy_rear_linear_n"]);
+    // At 0.1°: within 0.3 % of the linear tire (B1 C1 D1 = 1.00214, Table 3.1).
+    let small = &rows[1];
+    assert!((small[1] / small[2] - 1.0).abs() < 0.003, "{small:?}");
+    // Peak: D1 · μ · Fz with μ = B5 + C5 Fz, Fz = m g f / 2 (Table 3.1, appendix C.3).
+    let fz = 1775.0 * 9.81 * 0.52 / 2.0;
+    let peak_expected = 1.0005 * (1.173 - 3.696e-5 * fz) * fz;
+    let peak = rows.iter().map(|r| -r[1]).fold(0.0, f64::max);
+    assert!((peak - peak_expected).abs() < 0.002 * peak_expected, "{peak} vs {peak_expected}");
+}

@@ -6,6 +6,7 @@ mod inputs;
 mod metrics;
 mod output;
 mod simulate;
+mod tire;
 mod vehicle;
 
 use std::process::ExitCode;
@@ -35,6 +36,8 @@ enum Command {
     Sweep(simulate::SweepArgs),
     /// Fit the Magic Formula to (t, y) points, as the thesis' MagicFit.m.
     Fit(metrics::FitArgs),
+    /// The tire's lateral force against slip angle at the car's loads, non-linear beside linear.
+    Tire(tire::TireArgs),
     /// Open the interactive visualiser (the default).
     #[cfg(feature = "gui")]
     Gui(gui::GuiArgs),
@@ -55,6 +58,7 @@ pub fn main() -> ExitCode {
         Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Sweep(args)) => simulate::sweep(&args),
         Some(Command::Fit(args)) => metrics::fit(&args),
+        Some(Command::Tire(args)) => tire::run(&args),
         #[cfg(feature = "gui")]
         Some(Command::Gui(args)) => gui::run(&args),
         #[cfg(feature = "gui")]
