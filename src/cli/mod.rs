@@ -43,6 +43,8 @@ enum Command {
     Gui(gui::GuiArgs),
     /// Render the visualiser off-screen to a PNG, deterministically, with no display.
     #[cfg(feature = "gui")]
+    // The visualiser has a default manoeuvre (a 1° ramp step), so --input is optional here.
+    #[command(mut_arg("inputs", |a| a.required(false)))]
     Screenshot(gui::ScreenshotArgs),
 }
 

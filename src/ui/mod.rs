@@ -1,1 +1,30 @@
-//! placeholder
+//! The visualiser (feature `gui`): the eframe app [`YawlabApp`] and its parts. It owns what is shown and
+//! how it is controlled, and nothing that is computed: samples come from the live run (`sim::live`, on
+//! the `sim` thread natively), figures from `analysis`, drawing of the top-down view from `render`.
+//!
+//! - [`app`]: the app's state and frame; turns edited settings into simulation commands.
+//! - [`backend`]: the simulation behind one interface, on its thread or stepped by the UI.
+//! - [`settings`]: what the controls edit, and the slider ranges that keep the vehicle valid.
+//! - [`history`]: 20 s of samples per model in a ring, decimated per pixel column for the plots.
+//! - `controls`, `readouts`, `plots`, `view`: the side panel, the figures, the plots, the top-down view.
+//! - [`offscreen`] (native): the same UI rendered off-screen, for `yawlab screenshot` and tests.
+//! - `stats` (native): the `YAWLAB_STATS=1` line on stderr.
+
+pub mod app;
+pub mod backend;
+mod cones;
+mod controls;
+pub mod figures;
+pub mod format;
+pub mod history;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod offscreen;
+pub mod plots;
+pub mod readouts;
+pub mod settings;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod stats;
+pub mod view;
+
+pub use app::{Clock, PlotTab, YawlabApp};
+pub use settings::{InputKind, InputSettings, Settings};

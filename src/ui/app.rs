@@ -1,0 +1,628 @@
+//! [`YawlabApp`]: the visualiser's state and its frame. Each frame it drains the backend's samples into
+//! the histories, lays out the side panel (controls, readouts), the toolbar, the plots and the top-down
+//! view, then turns what changed in the settings into [`Command`]s: a slider reaches the running
+//! simulation in the frame it moves; a new input kind, model choice or preset restarts the manoeuvre.
+//!
+//! The app computes no physics: samples come from the live run, figures from `analysis` (cached by
+//! parameters in [`FiguresCache`]), cones from `sim::slalom_cones`.
+
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, Sender, channel};
+
+use egui::{Color32, Key, RichText, Slider, Ui};
+
+use crate::model::{Model, ModelKind, ParamError, VehicleParams};
+use crate::render::top_down::TopDownResources;
+use crate::sim::live::{Command, LiveRun, LiveStatus, ModelChoice, TIME_SCALE_RANGE};
+use crate::sim::{Divergence, InputSpec};
+
+use super::backend::{Backend, SimEvent};
+use super::cones::ConeCache;
+use super::controls::{input_ui, models_ui, vehicle_ui};
+use super::figures::FiguresCache;
+use super::history::History;
+use super::plots::{PlotState, Series, bode_ui, pole_zero_ui, time_plots_ui};
+use super::readouts::readouts_ui;
+use super::settings::{InputKind, InputSettings, Settings};
+use super::view::{CarInput, Overlay, ViewState, model_label, top_down_ui, view_options_ui};
+
+/// How the simulated time of a UI-owned run advances.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Clock {
+    /// With the frame's time (`egui::InputState::time`): the browser, or a native fallback.
+    Wall {
+        /// The frame time of the previous frame, s.
+        last_s: Option<f64>,
+    },
+    /// Only when told ([`YawlabApp::run_to`]): screenshots and tests, deterministic.
+    Manual,
+}
+
+/// The tabs of the plot area.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PlotTab {
+    /// Scrolling time plots.
+    #[default]
+    Time,
+    /// Gain and phase against frequency.
+    Bode,
+    /// Poles and zeros.
+    PoleZero,
+}
+
+/// What the live run was last told, to send only what changed.
+#[derive(Clone, Debug, PartialEq)]
+struct Sent {
+    params: VehicleParams,
+    input: InputSpec,
+    kind: InputKind,
+    models: ModelChoice,
+    time_scale: f64,
+    paused: bool,
+}
+
+/// Screenshots of the window: requested from eframe, delivered through a channel, written as PNG.
+#[derive(Debug)]
+struct Screenshots {
+    sender: Sender<Arc<egui::ColorImage>>,
+    receiver: Receiver<Arc<egui::ColorImage>>,
+    message: Option<(String, bool)>,
+}
+
+impl Default for Screenshots {
+    fn default() -> Self {
+        let (sender, receiver) = channel();
+        Self { sender, receiver, message: None }
+    }
+}
+
+/// The visualiser.
+#[derive(Debug)]
+pub struct YawlabApp {
+    /// What the controls show.
+    settings: Settings,
+    sent: Sent,
+    /// Set when the manoeuvre must start over (new input kind, preset, reset button).
+    reset_pending: bool,
+    backend: Backend,
+    clock: Clock,
+    linear: History,
+    nonlinear: History,
+    generation: Option<u64>,
+    status: LiveStatus,
+    figures: FiguresCache,
+    cones: ConeCache,
+    view: ViewState,
+    plots: PlotState,
+    tab: PlotTab,
+    preset_choice: String,
+    refused: Option<String>,
+    preset_error: Option<String>,
+    screenshots: Screenshots,
+    styled: bool,
+    #[cfg(not(target_arch = "wasm32"))]
+    stats: Option<super::stats::FrameStats>,
+}
+
+impl YawlabApp {
+    /// The app eframe starts: the thesis sedan at 100 km/h, running. Registers the top-down view's GPU
+    /// resources with eframe's renderer; native builds run the simulation on the `sim` thread, the
+    /// browser steps it in the frame.
+    #[must_use]
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        match Self::with_settings(cc, Settings::default()) {
+            Ok(app) => app,
+            // The thesis sedan is a constant that the tests validate; no user value gets here.
+            Err(e) => panic!("the thesis sedan must validate: {e}"),
+        }
+    }
+
+    /// As [`Self::new`] with the given settings (out-of-range values are clamped to the sliders).
+    ///
+    /// # Errors
+    /// If the vehicle does not validate or a chosen model cannot be built for it.
+    pub fn with_settings(cc: &eframe::CreationContext<'_>, settings: Settings) -> Result<Self, ParamError> {
+        let settings = settings.clamped();
+        let run = live_run(&settings)?;
+        if let Some(render_state) = &cc.wgpu_render_state {
+            TopDownResources::register_with_eframe(render_state);
+        } else {
+            log::error!("eframe has no wgpu render state: the top-down view will stay empty");
+        }
+        setup_style(&cc.egui_ctx);
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let ctx = cc.egui_ctx.clone();
+            match crate::sim::thread::SimThread::spawn(run.clone(), move || ctx.request_repaint()) {
+                Ok(thread) => {
+                    return Ok(Self::from_parts(settings, Backend::Thread(thread), Clock::Wall { last_s: None }));
+                }
+                Err(e) => log::error!("could not start the simulation thread ({e}); stepping it in the frame instead"),
+            }
+        }
+        Ok(Self::from_parts(settings, Backend::local(run), Clock::Wall { last_s: None }))
+    }
+
+    /// An app whose simulation runs only when told ([`Self::run_to`]), with no thread and no clock: the
+    /// same inputs give the same frames. For `yawlab screenshot` and tests.
+    ///
+    /// # Errors
+    /// If the vehicle does not validate (after clamping to the sliders' ranges it always does).
+    pub fn deterministic(settings: Settings) -> Result<Self, ParamError> {
+        let settings = settings.clamped();
+        let run = live_run(&settings)?;
+        Ok(Self::from_parts(settings, Backend::local(run), Clock::Manual))
+    }
+
+    fn from_parts(settings: Settings, backend: Backend, clock: Clock) -> Self {
+        let sent = Sent {
+            params: settings.params.clone(),
+            input: settings.input_spec(),
+            kind: settings.input.kind,
+            models: settings.models,
+            time_scale: settings.time_scale,
+            paused: settings.paused,
+        };
+        let mut app = Self {
+            settings,
+            sent,
+            reset_pending: false,
+            backend,
+            clock,
+            linear: History::default(),
+            nonlinear: History::default(),
+            generation: None,
+            status: LiveStatus::default(),
+            figures: FiguresCache::default(),
+            cones: ConeCache::default(),
+            view: ViewState::default(),
+            plots: PlotState::default(),
+            tab: PlotTab::default(),
+            preset_choice: "thesis-sedan".to_owned(),
+            refused: None,
+            preset_error: None,
+            screenshots: Screenshots::default(),
+            styled: false,
+            #[cfg(not(target_arch = "wasm32"))]
+            stats: super::stats::FrameStats::from_env("yawlab"),
+        };
+        app.drain();
+        app
+    }
+
+    /// Runs a UI-owned simulation to simulated time `t_s` in fixed 1 ms steps, and takes its samples.
+    pub fn run_to(&mut self, t_s: f64) {
+        self.sync_sim();
+        self.drain();
+        self.backend.run_to(self.time_s(), t_s);
+        self.drain();
+    }
+
+    /// The current settings.
+    #[must_use]
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The live run's status as of the last batch.
+    #[must_use]
+    pub fn status(&self) -> &LiveStatus {
+        &self.status
+    }
+
+    /// Simulated time of the run: its newest sample's (the status' time is the first model's, which
+    /// stops when that model diverges while the other runs on).
+    #[must_use]
+    pub fn time_s(&self) -> f64 {
+        [&self.linear, &self.nonlinear].iter().filter_map(|h| h.latest()).map(|s| s.t_s).fold(self.status.t_s, f64::max)
+    }
+
+    /// The history of one model.
+    #[must_use]
+    pub fn history(&self, kind: ModelKind) -> &History {
+        pick(kind, &self.linear, &self.nonlinear)
+    }
+
+    /// The top-down view's camera and options.
+    #[must_use]
+    pub fn view(&self) -> &ViewState {
+        &self.view
+    }
+
+    /// Mutable view options (tests and the screenshot command set the camera).
+    pub fn view_mut(&mut self) -> &mut ViewState {
+        &mut self.view
+    }
+
+    /// Shows a plot tab.
+    pub fn set_tab(&mut self, tab: PlotTab) {
+        self.tab = tab;
+    }
+
+    /// The name in the preset picker.
+    pub fn set_preset_label(&mut self, name: &str) {
+        name.clone_into(&mut self.preset_choice);
+    }
+
+    /// Takes everything the backend produced into the histories.
+    fn drain(&mut self) {
+        for event in self.backend.drain() {
+            match event {
+                SimEvent::Batch(batch) => {
+                    if self.generation != Some(batch.generation) {
+                        self.linear.clear();
+                        self.nonlinear.clear();
+                        self.generation = Some(batch.generation);
+                    }
+                    self.linear.extend(&batch.linear);
+                    self.nonlinear.extend(&batch.nonlinear);
+                    self.status = batch.status;
+                }
+                SimEvent::Refused(why) => self.refused = Some(why),
+            }
+        }
+    }
+
+    /// Sends the live run what changed in the settings since it was last told.
+    fn sync_sim(&mut self) {
+        let s = &self.settings;
+        let input = s.input_spec();
+        // Only a vehicle both chosen models accept goes to the core.
+        let vehicle_ok = s
+            .params
+            .validate()
+            .and_then(|()| s.models.kinds().iter().try_for_each(|&k| Model::new(k, &s.params).map(|_| ())));
+        if let Err(e) = vehicle_ok {
+            self.refused = Some(format!("vehicle not sent: {e}"));
+            return;
+        }
+        let mut commands = Vec::new();
+        if s.params != self.sent.params {
+            commands.push(Command::SetVehicle(Box::new(s.params.clone())));
+        }
+        if input != self.sent.input {
+            commands.push(Command::SetInput(input.clone()));
+        }
+        if s.models != self.sent.models {
+            commands.push(Command::SetModels(s.models));
+        }
+        if s.input.kind != self.sent.kind {
+            self.reset_pending = true;
+        }
+        if (s.time_scale - self.sent.time_scale).abs() > f64::EPSILON {
+            commands.push(Command::SetTimeScale(s.time_scale));
+        }
+        if s.paused != self.sent.paused {
+            commands.push(Command::SetPaused(s.paused));
+        }
+        if self.reset_pending {
+            commands.push(Command::Reset);
+        }
+        if commands.is_empty() {
+            return;
+        }
+        if commands.into_iter().all(|c| self.backend.send(c)) {
+            self.sent = Sent {
+                params: s.params.clone(),
+                input,
+                kind: s.input.kind,
+                models: s.models,
+                time_scale: s.time_scale,
+                paused: s.paused,
+            };
+            self.reset_pending = false;
+            self.refused = None;
+        } else {
+            self.refused = Some("the simulation thread is not answering; try Reset".to_owned());
+        }
+    }
+
+    /// The kinds that run, with their divergence.
+    fn runs(&self) -> Vec<(ModelKind, Option<Divergence>)> {
+        self.sent
+            .models
+            .kinds()
+            .iter()
+            .map(|&k| {
+                let d = match k {
+                    ModelKind::Linear => self.status.linear_divergence,
+                    ModelKind::Nonlinear => self.status.nonlinear_divergence,
+                };
+                (k, d)
+            })
+            .collect()
+    }
+
+    /// The whole frame, inside `ui` (eframe's root ui, or a test harness's).
+    pub fn app_ui(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        if !self.styled {
+            setup_style(&ctx);
+            self.styled = true;
+        }
+        self.save_screenshots();
+        if ctx.input(|i| i.key_pressed(Key::F12)) {
+            self.request_screenshot(&ctx);
+        }
+        if let Clock::Wall { last_s } = &mut self.clock {
+            let now = ctx.input(|i| i.time);
+            let dt = last_s.map_or(0.0, |last| (now - last).max(0.0));
+            *last_s = Some(now);
+            self.backend.advance(dt);
+        }
+        self.drain();
+
+        egui::Panel::left("controls").resizable(true).default_size(340.0).min_size(280.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| self.side_panel_ui(ui));
+        });
+        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
+        let plots_width = (ui.available_width() * 0.48).max(300.0);
+        egui::Panel::right("plots").resizable(true).default_size(plots_width).min_size(260.0).show(ui, |ui| {
+            self.plots_ui(ui);
+        });
+        egui::CentralPanel::default().frame(egui::Frame::central_panel(ui.style()).inner_margin(4.0)).show(ui, |ui| {
+            self.view_ui(ui);
+        });
+
+        self.sync_sim();
+        let running = !self.status.paused && self.runs().iter().any(|(_, d)| d.is_none());
+        if self.backend.is_local() && matches!(self.clock, Clock::Wall { .. }) && running {
+            ctx.request_repaint();
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        let time_s = self.time_s();
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(stats) = &mut self.stats {
+            stats.sim_time(time_s, self.status.time_scale, running);
+        }
+    }
+
+    fn side_panel_ui(&mut self, ui: &mut Ui) {
+        ui.add_space(4.0);
+        ui.heading("yawlab").on_hover_text("The 2-DOF bicycle model of a car, after Kiefer (1996).");
+        egui::CollapsingHeader::new("vehicle").default_open(true).show(ui, |ui| {
+            let requests = vehicle_ui(ui, &mut self.settings, &mut self.preset_choice);
+            if requests.loaded_preset.is_some() {
+                self.reset_pending = requests.error.is_none();
+            }
+            if requests.loaded_preset.is_some() || requests.error.is_some() {
+                self.preset_error = requests.error;
+            }
+            if let Some(e) = &self.preset_error {
+                ui.colored_label(Color32::from_rgb(200, 0, 0), e);
+            }
+        });
+        egui::CollapsingHeader::new("manoeuvre").default_open(true).show(ui, |ui| {
+            let speed = self.settings.params.speed_mps;
+            if input_ui(ui, &mut self.settings.input, speed) {
+                let magnitude = if self.settings.input.kind == InputKind::Slalom {
+                    self.settings.input.magnitude_deg
+                } else {
+                    SLALOM_MAGNITUDE_DEG
+                };
+                self.settings.input = InputSettings::slalom(magnitude);
+                self.settings.params.speed_mps = crate::model::kmh_to_mps(SLALOM_SPEED_KMH);
+                self.reset_pending = true;
+            }
+        });
+        egui::CollapsingHeader::new("handling").default_open(true).show(ui, |ui| {
+            match self.figures.get(&self.settings.params) {
+                Some(figures) => readouts_ui(ui, figures),
+                None => {
+                    ui.colored_label(Color32::from_rgb(200, 0, 0), "the vehicle does not validate");
+                }
+            }
+        });
+    }
+
+    fn toolbar_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            let paused = self.settings.paused;
+            if ui
+                .button(if paused { "run" } else { "pause" })
+                .on_hover_text("Pause or run the simulation (space).")
+                .clicked()
+                || (ui.input(|i| i.key_pressed(Key::Space)) && ui.memory(|m| m.focused().is_none()))
+            {
+                self.settings.paused = !paused;
+            }
+            for (label, steps, help) in [
+                ("+1 ms", 1, "Pause and advance one 1 ms step."),
+                ("+0.1 s", 100, "Pause and advance 100 steps of 1 ms."),
+            ] {
+                if ui.button(label).on_hover_text(help).clicked() {
+                    self.settings.paused = true;
+                    self.sync_sim();
+                    self.backend.send(Command::Step(steps));
+                }
+            }
+            if ui.button("reset").on_hover_text("Back to rest at the origin, t = 0, same settings.").clicked() {
+                self.reset_pending = true;
+            }
+            ui.add(
+                Slider::new(&mut self.settings.time_scale, TIME_SCALE_RANGE.0..=TIME_SCALE_RANGE.1)
+                    .logarithmic(true)
+                    .text("time scale")
+                    .suffix("×")
+                    .fixed_decimals(2),
+            )
+            .on_hover_text("Simulated seconds per wall-clock second.");
+            ui.label(RichText::new(format!("t = {:.3} s", self.time_s())).monospace())
+                .on_hover_text("Simulated time since the last reset.");
+            ui.separator();
+            models_ui(ui, &mut self.settings.models);
+            ui.separator();
+            if ui.button("screenshot").on_hover_text("Save a PNG of the window in screenshots/ (F12).").clicked() {
+                self.request_screenshot(ui.ctx());
+            }
+        });
+        for (kind, divergence) in self.runs() {
+            if let Some(d) = divergence {
+                ui.horizontal_wrapped(|ui| {
+                    ui.colored_label(Color32::from_rgb(200, 0, 0), format!("{} car: {d}", model_label(kind)));
+                    if ui.button("reset").on_hover_text("Start the manoeuvre over from rest.").clicked() {
+                        self.reset_pending = true;
+                    }
+                });
+            }
+        }
+        if let Some(why) = &self.refused {
+            ui.colored_label(Color32::from_rgb(200, 0, 0), format!("refused: {why}"));
+        }
+        if let Some((message, ok)) = &self.screenshots.message {
+            let colour = if *ok { Color32::from_rgb(0, 110, 40) } else { Color32::from_rgb(200, 0, 0) };
+            ui.colored_label(colour, message);
+        }
+    }
+
+    fn plots_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut self.tab, PlotTab::Time, "time plots")
+                .on_hover_text("The live run's last seconds, both models overlaid when both run.");
+            ui.selectable_value(&mut self.tab, PlotTab::Bode, "Bode")
+                .on_hover_text("Gain and phase of the linear model's transfer functions at the current speed.");
+            ui.selectable_value(&mut self.tab, PlotTab::PoleZero, "poles & zeros")
+                .on_hover_text("Poles and zeros of the linear model at the current speed.");
+        });
+        ui.separator();
+        match self.tab {
+            PlotTab::Time => {
+                let (linear, nonlinear) = (&self.linear, &self.nonlinear);
+                let series: Vec<Series<'_>> = self
+                    .sent
+                    .models
+                    .kinds()
+                    .iter()
+                    .map(|&kind| Series { kind, history: pick(kind, linear, nonlinear) })
+                    .collect();
+                time_plots_ui(ui, &mut self.plots, &series);
+            }
+            PlotTab::Bode => {
+                let sine = self.sent.input.sine_frequency_hz();
+                if let Some(figures) = self.figures.get(&self.settings.params) {
+                    bode_ui(ui, &mut self.plots, figures, sine);
+                }
+            }
+            PlotTab::PoleZero => {
+                if let Some(figures) = self.figures.get(&self.settings.params) {
+                    pole_zero_ui(ui, &mut self.plots, figures);
+                }
+            }
+        }
+    }
+
+    fn view_ui(&mut self, ui: &mut Ui) {
+        view_options_ui(ui, &mut self.view);
+        let runs = self.runs();
+        let cars: Vec<CarInput<'_>> = runs
+            .iter()
+            .map(|&(kind, d)| CarInput {
+                kind,
+                history: pick(kind, &self.linear, &self.nonlinear),
+                stopped: d.is_some(),
+            })
+            .collect();
+        let mut cones = Vec::new();
+        if self.settings.input.kind == InputKind::Slalom
+            && let Some(steer) = self.settings.input.steer(self.sent.params.speed_mps)
+        {
+            let kind = self.sent.models.kinds().first().copied().unwrap_or(ModelKind::Linear);
+            let near = super::view::follow_point_m(&cars).unwrap_or([0.0, 0.0]);
+            let reach_m = 4000.0 * self.view.camera.metres_per_px;
+            cones =
+                self.cones.cones(&self.sent.params, kind, &steer, self.settings.input.cone_spacing_m, near, reach_m);
+        }
+        let overlay = Overlay {
+            warnings: runs.iter().filter_map(|(k, d)| d.map(|d| format!("{} car: {d}", model_label(*k)))).collect(),
+            models: runs.iter().map(|(k, _)| *k).collect(),
+        };
+        let params = self.sent.params.clone();
+        top_down_ui(ui, &mut self.view, &params, &cars, &cones, &overlay);
+    }
+
+    fn request_screenshot(&mut self, ctx: &egui::Context) {
+        let sender = self.screenshots.sender.clone();
+        let repaint = ctx.clone();
+        ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(egui::ScreenshotCallback::new(move |image| {
+            let _ = sender.send(image);
+            repaint.request_repaint();
+        })));
+    }
+
+    fn save_screenshots(&mut self) {
+        while let Ok(image) = self.screenshots.receiver.try_recv() {
+            self.screenshots.message = Some(match save_screenshot(&image) {
+                Ok(path) => (format!("saved {path}"), true),
+                Err(e) => (format!("screenshot not saved: {e}"), false),
+            });
+        }
+    }
+}
+
+/// One model's history of the two.
+fn pick<'a>(kind: ModelKind, linear: &'a History, nonlinear: &'a History) -> &'a History {
+    match kind {
+        ModelKind::Linear => linear,
+        ModelKind::Nonlinear => nonlinear,
+    }
+}
+
+/// The slalom preset's speed, km/h: 18 m cones are a 50–65 km/h test; at 50 km/h a steer of a few
+/// degrees weaves the car clear of the cones within the linear range.
+pub const SLALOM_SPEED_KMH: f64 = 50.0;
+
+/// The slalom preset's steer magnitude, degrees.
+pub const SLALOM_MAGNITUDE_DEG: f64 = 3.0;
+
+/// The live run for some settings, at their time scale and pause state.
+fn live_run(settings: &Settings) -> Result<LiveRun, ParamError> {
+    let mut run = LiveRun::new(settings.params.clone(), settings.input_spec(), settings.models)?;
+    run.apply(Command::SetTimeScale(settings.time_scale))?;
+    run.apply(Command::SetPaused(settings.paused))?;
+    Ok(run)
+}
+
+/// Writes a window screenshot to `screenshots/yawlab-<n>.png` (the first free n) and returns the path.
+#[cfg(not(target_arch = "wasm32"))]
+fn save_screenshot(image: &egui::ColorImage) -> Result<String, String> {
+    let dir = std::path::Path::new("screenshots");
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let path = (1..100_000)
+        .map(|n| dir.join(format!("yawlab-{n}.png")))
+        .find(|p| !p.exists())
+        .ok_or_else(|| "screenshots/ is full".to_owned())?;
+    let [w, h] = image.size;
+    let pixels = image.pixels.iter().flat_map(Color32::to_srgba_unmultiplied).collect();
+    #[allow(clippy::cast_possible_truncation)]
+    let rgba = crate::render::offscreen::RgbaImage { width: w as u32, height: h as u32, pixels };
+    rgba.write_png(&path).map_err(|e| e.to_string())?;
+    let shown = std::fs::canonicalize(&path).unwrap_or(path);
+    Ok(shown.display().to_string())
+}
+
+#[cfg(target_arch = "wasm32")]
+fn save_screenshot(_image: &egui::ColorImage) -> Result<String, String> {
+    Err("the browser build cannot write files".to_owned())
+}
+
+/// The visualiser's look: light (the ground of the view is light), slightly larger text.
+pub fn setup_style(ctx: &egui::Context) {
+    ctx.set_theme(egui::Theme::Light);
+}
+
+impl eframe::App for YawlabApp {
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let start = std::time::Instant::now();
+        self.app_ui(ui);
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(stats) = &mut self.stats {
+            stats.frame(start.elapsed(), frame.info().cpu_usage);
+        }
+        let _ = frame;
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+}

@@ -1,0 +1,237 @@
+//! The side panel's controls: preset picker, vehicle sliders, manoeuvre and disturbances, model choice.
+//! Each slider shows its unit and explains its quantity on hover; its range (from
+//! [`super::settings::ranges`]) keeps the vehicle valid.
+//!
+//! Cornering stiffness is shown as a positive magnitude per tire in N/deg, as the thesis tabulates it;
+//! the core stores it negative (SAE: a tire's force opposes its slip), and the sliders convert.
+//!
+//! These functions only edit [`Settings`]; the app decides which commands the edits become.
+
+use egui::{Slider, Ui};
+
+use crate::model::{kmh_to_mps, mps_to_kmh, preset, preset_names};
+use crate::sim::live::ModelChoice;
+use crate::sim::slalom_frequency_hz;
+
+use super::format;
+use super::settings::{InputKind, InputSettings, Settings, ranges};
+
+/// What the user asked for besides editing values.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ControlRequests {
+    /// A preset was loaded (the run restarts with it).
+    pub loaded_preset: Option<String>,
+    /// The slalom preset was chosen.
+    pub slalom: bool,
+    /// A preset could not be loaded: why.
+    pub error: Option<String>,
+}
+
+/// Degrees per radian: N/deg × this = N/rad.
+const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+
+/// The width of every slider's rail, points.
+const SLIDER_WIDTH: f32 = 120.0;
+
+fn range((lo, hi): (f64, f64)) -> std::ops::RangeInclusive<f64> {
+    lo..=hi
+}
+
+/// Vehicle presets and the vehicle's sliders.
+pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut String) -> ControlRequests {
+    let mut requests = ControlRequests::default();
+    ui.spacing_mut().slider_width = SLIDER_WIDTH;
+    ui.horizontal(|ui| {
+        let before = preset_choice.clone();
+        egui::ComboBox::from_label("preset")
+            .selected_text(preset_choice.as_str())
+            .show_ui(ui, |ui| {
+                for name in preset_names() {
+                    ui.selectable_value(preset_choice, name.to_owned(), name);
+                }
+            })
+            .response
+            .on_hover_text("Load a shipped vehicle (assets/vehicles/); the run restarts with it.");
+        if *preset_choice != before {
+            requests.loaded_preset = Some(preset_choice.clone());
+        }
+        if ui
+            .button("thesis car")
+            .on_hover_text("Reset every vehicle value to the thesis' sample sedan (appendix C.2), keeping the speed.")
+            .clicked()
+        {
+            *preset_choice = "thesis-sedan".to_owned();
+            requests.loaded_preset = Some(preset_choice.clone());
+        }
+    });
+    if let Some(name) = &requests.loaded_preset {
+        match preset(name) {
+            Ok(mut params) => {
+                // The speed is the user's, not the preset's: comparing cars is done at one speed.
+                params.speed_mps = settings.params.speed_mps;
+                settings.params = params;
+            }
+            Err(e) => requests.error = Some(e.to_string()),
+        }
+    }
+
+    let p = &mut settings.params;
+    ui.add(
+        Slider::from_get_set(range(ranges::SPEED_KMH), |v| {
+            if let Some(kmh) = v {
+                p.speed_mps = kmh_to_mps(kmh);
+            }
+            mps_to_kmh(p.speed_mps)
+        })
+        .text("speed")
+        .suffix(" km/h")
+        .fixed_decimals(1),
+    )
+    .on_hover_text("Forward speed u, held constant (the 2-DOF model has no longitudinal dynamics).");
+    stiffness_ui(ui, &mut p.front_cornering_stiffness_n_per_rad, "front Cα", "front");
+    stiffness_ui(ui, &mut p.rear_cornering_stiffness_n_per_rad, "rear Cα", "rear");
+    ui.add(Slider::new(&mut p.mass_kg, range(ranges::MASS_KG)).text("mass").suffix(" kg").fixed_decimals(0))
+        .on_hover_text("Gross vehicle mass m.");
+    ui.add(
+        Slider::new(&mut p.yaw_inertia_kg_m2, range(ranges::YAW_INERTIA_KG_M2))
+            .text("yaw inertia")
+            .suffix(" kg·m²")
+            .fixed_decimals(0),
+    )
+    .on_hover_text("Yaw moment of inertia Izz about the vertical axis through the centre of gravity.");
+    ui.add(
+        Slider::new(&mut p.front_weight_fraction, range(ranges::FRONT_WEIGHT_FRACTION))
+            .text("front weight")
+            .fixed_decimals(3),
+    )
+    .on_hover_text(
+        "Fraction f of the weight on the front axle. The centre of gravity is a = (1 − f)·L behind the front axle.",
+    );
+    ui.add(
+        Slider::new(&mut p.wheelbase_m, range(ranges::WHEELBASE_M)).text("wheelbase").suffix(" m").fixed_decimals(3),
+    )
+    .on_hover_text("Wheelbase L, front axle to rear axle.");
+    ui.add(
+        Slider::new(&mut p.aero_point_from_front_m, range(ranges::AERO_POINT_FROM_FRONT_M))
+            .text("aero point")
+            .suffix(" m")
+            .fixed_decimals(2),
+    )
+    .on_hover_text(
+        "Distance c from the front axle back to where the aerodynamic side force acts (the thesis' centre of pressure).",
+    );
+    ui.weak(format!(
+        "a = {}, b = {} (CG from the axles); Cα per tire, SAE sign negative",
+        format::finite(p.a_m(), 3, "m"),
+        format::finite(p.b_m(), 3, "m")
+    ));
+    requests
+}
+
+/// A cornering-stiffness slider: positive N/deg per tire on screen, negative N/rad in the core.
+fn stiffness_ui(ui: &mut Ui, stiffness_n_per_rad: &mut f64, label: &str, axle: &str) {
+    ui.add(
+        Slider::from_get_set(range(ranges::CORNERING_STIFFNESS_N_PER_DEG), |v| {
+            if let Some(magnitude) = v {
+                *stiffness_n_per_rad = -magnitude * DEG_PER_RAD;
+            }
+            -*stiffness_n_per_rad / DEG_PER_RAD
+        })
+        .text(label)
+        .suffix(" N/deg")
+        .fixed_decimals(1),
+    )
+    .on_hover_text(format!(
+        "Cornering stiffness of ONE {axle} tire, as a positive magnitude in N per degree of slip. In SAE signs it is \
+         negative (the force opposes the slip); the axle has two tires."
+    ));
+}
+
+/// The manoeuvre: kind, magnitude, times, disturbances. Returns true if the slalom preset was chosen.
+pub fn input_ui(ui: &mut Ui, input: &mut InputSettings, speed_mps: f64) -> bool {
+    ui.spacing_mut().slider_width = SLIDER_WIDTH;
+    let mut slalom = false;
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_label("input")
+            .selected_text(input.kind.label())
+            .show_ui(ui, |ui| {
+                for kind in InputKind::ALL {
+                    ui.selectable_value(&mut input.kind, kind, kind.label());
+                }
+            })
+            .response
+            .on_hover_text("The steer input. Changing it restarts the manoeuvre from rest.");
+        if ui
+            .button("slalom preset")
+            .on_hover_text(
+                "Cones 18 m apart and a sine steer at f = V / (2 · 18 m), so the car passes a cone each half period.",
+            )
+            .clicked()
+        {
+            slalom = true;
+        }
+    });
+    let steers = input.kind != InputKind::None;
+    ui.add_enabled(
+        steers,
+        Slider::new(&mut input.magnitude_deg, range(ranges::STEER_DEG))
+            .text("steer δ0")
+            .suffix(" deg")
+            .fixed_decimals(2),
+    )
+    .on_hover_text("Steer magnitude δ0 at the road wheels; positive steers right.");
+    ui.add(Slider::new(&mut input.start_s, range(ranges::START_S)).text("start t0").suffix(" s").fixed_decimals(2))
+        .on_hover_text("When the steer input and the disturbances begin, after the run's start (or reset).");
+    let ramps = matches!(input.kind, InputKind::RampStep | InputKind::RampSquare);
+    ui.add_enabled(
+        ramps,
+        Slider::new(&mut input.ramp_s, range(ranges::RAMP_S)).text("ramp tr").suffix(" s").fixed_decimals(2),
+    )
+    .on_hover_text("Ramp time tr of the ramp step and ramp square.");
+    ui.add_enabled(
+        input.kind == InputKind::RampSquare,
+        Slider::new(&mut input.dwell_s, range(ranges::DWELL_S)).text("dwell td").suffix(" s").fixed_decimals(2),
+    )
+    .on_hover_text("How long the ramp square holds δ0 before ramping back.");
+    ui.add_enabled(
+        input.kind == InputKind::Sine,
+        Slider::new(&mut input.period_s, range(ranges::PERIOD_S)).text("period ts").suffix(" s").fixed_decimals(2),
+    )
+    .on_hover_text("Period ts of the sine steer.");
+    if input.kind == InputKind::Slalom {
+        ui.add(
+            Slider::new(&mut input.cone_spacing_m, range(ranges::CONE_SPACING_M))
+                .text("cone spacing")
+                .suffix(" m")
+                .fixed_decimals(1),
+        )
+        .on_hover_text("Distance between cones; the steer frequency is f = V / (2 · spacing).");
+        let f = slalom_frequency_hz(input.cone_spacing_m, speed_mps);
+        ui.weak(format!("steer frequency f = V / (2 · spacing) = {}", format::finite(f, 3, "Hz")));
+    }
+    ui.add(
+        Slider::new(&mut input.aero_force_n, range(ranges::AERO_FORCE_N))
+            .text("aero side force")
+            .suffix(" N")
+            .fixed_decimals(0),
+    )
+    .on_hover_text("Aerodynamic side force Fya, a step at t0, acting at the aero point; positive pushes right.");
+    ui.add(
+        Slider::new(&mut input.slope_deg, range(ranges::SLOPE_DEG)).text("side slope").suffix(" deg").fixed_decimals(2),
+    )
+    .on_hover_text("Road side slope θ, a step at t0; positive falls away to the right.");
+    slalom
+}
+
+/// Linear, non-linear or both.
+pub fn models_ui(ui: &mut Ui, models: &mut ModelChoice) {
+    ui.horizontal(|ui| {
+        ui.label("model").on_hover_text("Which equations of motion run. Changing this restarts from rest.");
+        ui.selectable_value(models, ModelChoice::Linear, "linear")
+            .on_hover_text("Small angles, linear tires (thesis section 4.5).");
+        ui.selectable_value(models, ModelChoice::Nonlinear, "non-linear")
+            .on_hover_text("atan slip angles, cos δ, Radt / Magic Formula tires with a friction limit (section 4.6).");
+        ui.selectable_value(models, ModelChoice::Both, "both")
+            .on_hover_text("Both models on the same input, overlaid: linear blue, non-linear orange.");
+    });
+}

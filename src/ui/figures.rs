@@ -1,0 +1,91 @@
+//! The core's frequency-domain figures for the vehicle on the sliders, cached by parameters: handling
+//! figures, speed figures (ωn, ζ, poles, zeros), steady-state gains, the Bode points of all seven
+//! transfer functions, and the pole locus over the speed slider's range. Recomputed in the frame the
+//! parameters change (a few tens of µs), never otherwise.
+//!
+//! Everything is computed by `analysis`; this module only stores it.
+
+use crate::analysis::{
+    BodePoint, Complex, HandlingFigures, LinearAnalysis, SpeedFigures, SteadyStateGains, Tf, bode_all,
+    log_frequencies_hz,
+};
+use crate::model::{VehicleParams, kmh_to_mps};
+
+use super::settings::ranges;
+
+/// The Bode plot's band, Hz: from 0.01 Hz (a slalom at walking pace) to the thesis' 100 Hz.
+pub const BODE_BAND_HZ: (f64, f64) = (0.01, 100.0);
+
+/// Frequencies per Bode curve.
+pub const BODE_POINTS: usize = 300;
+
+/// Speeds on the pole locus.
+const LOCUS_SPEEDS: usize = 160;
+
+/// The figures of one vehicle.
+#[derive(Clone, Debug)]
+pub struct Figures {
+    /// The vehicle they are for.
+    pub params: VehicleParams,
+    /// Understeer gradient, characteristic/critical speed, ...
+    pub handling: HandlingFigures,
+    /// ωn, ζ, poles, zeros at the current speed.
+    pub speed: SpeedFigures,
+    /// Steady-state gains at the current speed.
+    pub gains: SteadyStateGains,
+    /// Bode points per transfer function, in [`Tf::ALL`] order.
+    pub bode: Vec<Vec<BodePoint>>,
+    /// The poles at speeds across the speed slider's range: (speed km/h, poles).
+    pub locus: Vec<(f64, Vec<Complex>)>,
+}
+
+impl Figures {
+    /// Computes everything for `params`; `None` if they do not validate (the UI never lets that
+    /// happen, but a vehicle file could).
+    #[must_use]
+    pub fn of(params: &VehicleParams) -> Option<Self> {
+        let analysis = LinearAnalysis::new(params).ok()?;
+        let freqs = log_frequencies_hz(BODE_BAND_HZ.0, BODE_BAND_HZ.1, BODE_POINTS);
+        let (lo, hi) = ranges::SPEED_KMH;
+        let locus = (0..LOCUS_SPEEDS)
+            .filter_map(|i| {
+                #[allow(clippy::cast_precision_loss)]
+                let kmh = lo + (hi - lo) * i as f64 / (LOCUS_SPEEDS - 1) as f64;
+                analysis.at_speed_mps(kmh_to_mps(kmh)).ok().map(|a| (kmh, a.poles()))
+            })
+            .collect();
+        Some(Self {
+            params: params.clone(),
+            handling: HandlingFigures::of(params),
+            speed: SpeedFigures::of(&analysis),
+            gains: SteadyStateGains::of(&analysis),
+            bode: bode_all(&analysis, &Tf::ALL, &freqs),
+            locus,
+        })
+    }
+
+    /// The zeros of one transfer function at the current speed.
+    #[must_use]
+    pub fn zeros(&self, tf: Tf) -> &[Complex] {
+        self.speed.zeros.iter().find(|(t, _)| *t == tf).map_or(&[], |(_, z)| z.as_slice())
+    }
+}
+
+/// [`Figures`] kept until the parameters change.
+#[derive(Debug, Default)]
+pub struct FiguresCache {
+    current: Option<Figures>,
+    /// How many times the figures were computed (for the stats line).
+    pub computed: u64,
+}
+
+impl FiguresCache {
+    /// The figures for `params`, computed now if they changed since the last call.
+    pub fn get(&mut self, params: &VehicleParams) -> Option<&Figures> {
+        if self.current.as_ref().is_none_or(|f| f.params != *params) {
+            self.current = Figures::of(params);
+            self.computed += 1;
+        }
+        self.current.as_ref()
+    }
+}

@@ -1,0 +1,134 @@
+//! The readouts: the handling figures of the vehicle on the sliders (understeer gradient and its word,
+//! stability factor, tangent and characteristic or critical speed), the figures at the current speed
+//! (stable or not, ωn, ζ, poles) and the steady-state gains there. All from [`Figures`]; a figure that
+//! does not exist shows as "—".
+
+use egui::{Color32, RichText, Ui};
+
+use crate::analysis::SteerCharacter;
+
+use super::figures::Figures;
+use super::format::{self, deg, kmh, number};
+
+/// Green for "stable", red for "unstable".
+const STABLE_GREEN: Color32 = Color32::from_rgb(0, 120, 40);
+const UNSTABLE_RED: Color32 = Color32::from_rgb(200, 0, 0);
+
+/// The one-line stability verdict at the current speed, as shown (and as tests read it).
+#[must_use]
+pub fn stability_text(figures: &Figures) -> (String, bool) {
+    let critical = figures.handling.critical_speed_mps.map(kmh);
+    let speed = kmh(figures.params.speed_mps);
+    if figures.speed.stable {
+        match critical {
+            Some(c) => (format!("stable at {speed:.1} km/h (unstable above {c:.1} km/h)"), true),
+            None => (format!("stable at {speed:.1} km/h"), true),
+        }
+    } else {
+        match critical {
+            Some(c) => (format!("UNSTABLE above the critical speed ({c:.1} km/h)"), false),
+            None => ("UNSTABLE".to_owned(), false),
+        }
+    }
+}
+
+fn row(ui: &mut Ui, name: &str, value: impl Into<egui::WidgetText>, help: &str) {
+    ui.label(name).on_hover_text(help);
+    ui.label(value).on_hover_text(help);
+    ui.end_row();
+}
+
+/// The handling and speed figures and the steady-state gains.
+pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
+    let h = &figures.handling;
+    let s = &figures.speed;
+    let (verdict, stable) = stability_text(figures);
+    ui.label(RichText::new(verdict).strong().color(if stable { STABLE_GREEN } else { UNSTABLE_RED }))
+        .on_hover_text("Both poles in the left half-plane: any disturbance dies out. Above the critical speed one pole is positive and the yaw rate grows without bound.");
+
+    egui::Grid::new("handling figures").num_columns(2).striped(true).show(ui, |ui| {
+        let kus_deg_per_g = deg(h.understeer_gradient_rad_per_g);
+        let word = h.character.word();
+        row(
+            ui,
+            "understeer gradient",
+            format!("{} ({word})", format::finite(kus_deg_per_g, 2, "deg/g")),
+            "Kus = (a·Cf − b·Cr)·m·g / (L·Cf·Cr): extra steer per g of lateral acceleration beyond the Ackermann steer L/R. Positive understeers, negative oversteers.",
+        );
+        row(
+            ui,
+            "stability factor K",
+            format!("{:.3e} s²/m²", h.stability_factor_s2_per_m2 + 0.0),
+            "K = (a·Cf − b·Cr)·m / (L²·Cf·Cr), so that r/δ = V / (L·(1 + K·V²)).",
+        );
+        row(
+            ui,
+            "tangent speed",
+            number(h.tangent_speed_mps.map(kmh), 1, "km/h"),
+            "Speed at which the steady-state sideslip is zero; above it β/δ is negative (the tail swings out).",
+        );
+        match h.character {
+            SteerCharacter::Oversteer => row(
+                ui,
+                "critical speed",
+                number(h.critical_speed_mps.map(kmh), 1, "km/h"),
+                "sqrt(−1/K): above it the oversteering car is unstable.",
+            ),
+            SteerCharacter::Understeer | SteerCharacter::Neutral => row(
+                ui,
+                "characteristic speed",
+                number(h.characteristic_speed_mps.map(kmh), 1, "km/h"),
+                "sqrt(1/K): the speed at which the understeering car needs twice the Ackermann steer.",
+            ),
+        }
+        row(
+            ui,
+            "static margin",
+            format::finite(h.static_margin * 100.0, 1, "% of L"),
+            "(b·Cr − a·Cf) / (L·(Cf + Cr)): how far the neutral steer point lies behind the centre of gravity.",
+        );
+        let wn_hz = s.natural_frequency_radps.map(|w| w / std::f64::consts::TAU);
+        row(
+            ui,
+            "natural frequency ωn",
+            number(wn_hz, 3, "Hz"),
+            "Undamped natural frequency of the yaw/sideslip mode at this speed (— where a pole is real and positive or zero).",
+        );
+        row(ui, "damping ratio ζ", number(s.damping_ratio, 3, ""), "Damping ratio of the yaw/sideslip mode at this speed.");
+        row(
+            ui,
+            "poles",
+            format::roots(&s.poles, 3, "rad/s"),
+            "Roots of the characteristic polynomial D(s) at this speed. A positive real part means unstable.",
+        );
+    });
+
+    ui.add_space(4.0);
+    ui.label(RichText::new("steady state per degree of steer").strong()).on_hover_text(
+        "The steady-state response to a step steer of 1 degree at the current speed (the low-frequency limit of the Bode gains).",
+    );
+    let g = &figures.gains.steer;
+    // Per rad of steer in the core; per degree here. Angles and rates per angle read the same in degrees.
+    let per_deg = 1f64.to_radians();
+    egui::Grid::new("steady-state gains").num_columns(2).striped(true).show(ui, |ui| {
+        row(ui, "β/δ", number(g.sideslip_rad, 3, "deg/deg"), "Sideslip angle per degree of steer.");
+        row(ui, "r/δ", number(g.yaw_rate_radps, 3, "(deg/s)/deg"), "Yaw rate per degree of steer.");
+        row(
+            ui,
+            "ay/δ",
+            number(g.lateral_accel_g.map(|a| a * per_deg), 4, "g/deg"),
+            "Lateral acceleration per degree of steer.",
+        );
+        row(ui, "αf/δ", number(g.front_slip_rad, 3, "deg/deg"), "Front tire slip angle per degree of steer.");
+        row(ui, "αr/δ", number(g.rear_slip_rad, 3, "deg/deg"), "Rear tire slip angle per degree of steer.");
+        row(
+            ui,
+            "radius at 1°",
+            number(g.curvature_per_m.map(|c| 1.0 / (c * per_deg)).filter(|r| r.abs() < 1e6), 1, "m"),
+            "Radius of the steady turn for 1 degree of steer.",
+        );
+    });
+    if !figures.gains.stable {
+        ui.colored_label(UNSTABLE_RED, "(gains of an unstable equilibrium the car never reaches)");
+    }
+}

@@ -1,0 +1,310 @@
+//! The top-down view: fills a [`TopDownScene`] from the latest samples each frame (pose, steer, axle slip
+//! angles, forces and speeds, trails from the history, slalom cones), follows the cars or lets the user
+//! pan (drag) and zoom (wheel or pinch), and draws with egui what the GPU pass does not: the scale bar,
+//! the legend and the divergence notices.
+//!
+//! The drawing itself is `render::top_down`'s paint callback. Axes as there: world X forward is screen
+//! up, world Y right is screen right, so a right turn (positive steer and yaw rate) curves right.
+
+use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
+
+use crate::model::{ModelKind, VehicleParams};
+use crate::render::top_down::{
+    ArrowScales, AxleArrows, Camera, CarDrawing, LINEAR_MODEL_COLOUR, NONLINEAR_MODEL_COLOUR, TopDownScene, Trail,
+    top_down_callback,
+};
+use crate::sim::Sample;
+
+use super::history::History;
+
+/// Trail points: every 5th sample (5 ms; under 0.4 m apart at 250 km/h).
+const TRAIL_STRIDE: usize = 5;
+
+/// When following, the view zooms out to keep every car in sight, but at most this much beyond the
+/// user's zoom; past that it follows the cars still running.
+const MAX_FIT_ZOOM_OUT: f64 = 4.0;
+
+/// Margin kept around the cars when fitting them in the view, px.
+const FIT_MARGIN_PX: f64 = 60.0;
+
+/// View options and the camera, kept between frames.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewState {
+    /// Where the user put the view and the user's zoom. While following, the centre is the cars'.
+    pub camera: Camera,
+    /// Keep the cars in view. Turned off by dragging the view.
+    pub follow: bool,
+    /// Draw wheel headings, velocities, slip angles and tire forces at the axles.
+    pub axle_arrows: bool,
+    /// The camera the last frame drew with (following may zoom out beyond [`Self::camera`]'s zoom).
+    pub drawn_camera: Camera,
+    /// The rectangle the last frame drew in, egui points.
+    pub drawn_rect: Rect,
+}
+
+impl Default for ViewState {
+    fn default() -> Self {
+        // 16 px per metre: about 30 m of road across the view and 45 m along it at 1280 × 800.
+        let camera = Camera { center_m: [0.0, 0.0], metres_per_px: 1.0 / 16.0 };
+        Self { camera, follow: true, axle_arrows: true, drawn_camera: camera, drawn_rect: Rect::NOTHING }
+    }
+}
+
+/// The camera that shows `cars` in `rect`: centred on all of them at the user's zoom, zoomed out (up to
+/// [`MAX_FIT_ZOOM_OUT`]) when they do not fit, else centred on the ones still running.
+#[must_use]
+pub fn follow_camera(user: Camera, cars: &[CarInput<'_>], rect: Rect) -> Camera {
+    let points: Vec<[f64; 2]> = cars.iter().filter_map(|c| c.history.latest()).map(|s| [s.x_m, s.y_m]).collect();
+    if points.is_empty() {
+        return user;
+    }
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in &points {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    // World X is screen height, world Y screen width.
+    let room = [f64::from(rect.height()) - 2.0 * FIT_MARGIN_PX, f64::from(rect.width()) - 2.0 * FIT_MARGIN_PX];
+    let needed = (0..2).map(|k| (hi[k] - lo[k]) / room[k].max(1.0)).fold(0.0, f64::max);
+    if needed <= user.metres_per_px * MAX_FIT_ZOOM_OUT {
+        let centre = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+        return Camera { center_m: centre, metres_per_px: user.metres_per_px.max(needed) }.sanitized();
+    }
+    let centre = follow_point_m(cars).unwrap_or(user.center_m);
+    Camera { center_m: centre, metres_per_px: user.metres_per_px * MAX_FIT_ZOOM_OUT }.sanitized()
+}
+
+/// The colour of a model's car, trail and plot lines (sRGB).
+#[must_use]
+pub fn model_colour(kind: ModelKind) -> [f32; 4] {
+    match kind {
+        ModelKind::Linear => LINEAR_MODEL_COLOUR,
+        ModelKind::Nonlinear => NONLINEAR_MODEL_COLOUR,
+    }
+}
+
+/// A model's colour for egui.
+#[must_use]
+pub fn model_colour32(kind: ModelKind) -> Color32 {
+    let [r, g, b, a] = model_colour(kind).map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+    Color32::from_rgba_unmultiplied(r, g, b, a)
+}
+
+/// A model's name for people.
+#[must_use]
+pub fn model_label(kind: ModelKind) -> &'static str {
+    match kind {
+        ModelKind::Linear => "linear",
+        ModelKind::Nonlinear => "non-linear",
+    }
+}
+
+/// One car to show: its model, its history and whether its run has stopped (diverged).
+#[derive(Clone, Copy, Debug)]
+pub struct CarInput<'a> {
+    /// Which model.
+    pub kind: ModelKind,
+    /// Its samples, newest last.
+    pub history: &'a History,
+    /// The run stopped (diverged): the car stays where it was.
+    pub stopped: bool,
+}
+
+/// The car drawing of one sample: pose and steer, and at each axle the velocity over the ground, the
+/// slip angle between it and the wheel, and the lateral force from the sample.
+///
+/// The axle velocity is the body velocity at the axle, (u, v + a·r) at the front and (u, v − b·r) at the
+/// rear; the slip angle drawn is its exact angle from the wheel, atan2(v + a·r, u) − δ (and
+/// atan2(v − b·r, u) at the rear), wrapped to ±180°, so the velocity arrow points where the axle really
+/// moves. That is the non-linear model's αf and αr; the linear model's are its small-angle form, equal to
+/// it within 1 % below 10°.
+#[must_use]
+pub fn car_drawing(params: &VehicleParams, s: &Sample, colour: [f32; 4]) -> CarDrawing {
+    let (a, b, u) = (params.a_m(), params.b_m(), params.speed_mps);
+    let wrap = |angle: f64| (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+    let (front_lateral, rear_lateral) = (s.v_mps + a * s.r_radps, s.v_mps - b * s.r_radps);
+    CarDrawing {
+        x_m: s.x_m,
+        y_m: s.y_m,
+        psi_rad: s.psi_rad,
+        steer_rad: s.steer_rad,
+        a_m: a,
+        b_m: b,
+        track_m: params.track_width_m,
+        colour,
+        front: AxleArrows {
+            slip_angle_rad: wrap(front_lateral.atan2(u) - s.steer_rad),
+            speed_mps: u.hypot(front_lateral),
+            lateral_force_n: s.fy_front_axle_n,
+        },
+        rear: AxleArrows {
+            slip_angle_rad: wrap(rear_lateral.atan2(u)),
+            speed_mps: u.hypot(rear_lateral),
+            lateral_force_n: s.fy_rear_axle_n,
+        },
+    }
+}
+
+/// The scene for `cars` seen by `state.camera`: trails under cars, the linear car drawn last (on top),
+/// cones, grid and (optionally) axle arrows.
+#[must_use]
+pub fn build_scene(
+    state: &ViewState,
+    params: &VehicleParams,
+    cars: &[CarInput<'_>],
+    cones: &[[f64; 2]],
+) -> TopDownScene {
+    let mut scene = TopDownScene {
+        camera: state.camera,
+        grid: true,
+        axle_arrows: state.axle_arrows,
+        arrows: ArrowScales::default(),
+        cones: cones.to_vec(),
+        ..TopDownScene::default()
+    };
+    // Non-linear first, so the linear car (the thesis' main model) is on top where they overlap.
+    let mut ordered: Vec<&CarInput<'_>> = cars.iter().collect();
+    ordered.sort_by_key(|c| match c.kind {
+        ModelKind::Nonlinear => 0,
+        ModelKind::Linear => 1,
+    });
+    for car in ordered {
+        let colour = model_colour(car.kind);
+        let Some(latest) = car.history.latest() else {
+            continue;
+        };
+        let [r, g, b, _] = colour;
+        scene.trails.push(Trail { points_m: car.history.trail_m(TRAIL_STRIDE), colour: [r, g, b, 0.8] });
+        let mut drawing = car_drawing(params, latest, colour);
+        if car.stopped {
+            // A diverged run holds its last state; its arrows (the linear model's forces at slip angles of
+            // many radians) would only cover the view.
+            drawing.front = AxleArrows::default();
+            drawing.rear = AxleArrows::default();
+        }
+        scene.cars.push(drawing);
+    }
+    scene
+}
+
+/// Where the camera goes when following: the mean position of the cars still running (all of them if
+/// none is).
+#[must_use]
+pub fn follow_point_m(cars: &[CarInput<'_>]) -> Option<[f64; 2]> {
+    let running: Vec<&Sample> = cars.iter().filter(|c| !c.stopped).filter_map(|c| c.history.latest()).collect();
+    let chosen = if running.is_empty() { cars.iter().filter_map(|c| c.history.latest()).collect() } else { running };
+    if chosen.is_empty() {
+        return None;
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let n = chosen.len() as f64;
+    let x = chosen.iter().map(|s| s.x_m).sum::<f64>() / n;
+    let y = chosen.iter().map(|s| s.y_m).sum::<f64>() / n;
+    (x.is_finite() && y.is_finite()).then_some([x, y])
+}
+
+/// The view's options row: follow, axle arrows, zoom buttons.
+pub fn view_options_ui(ui: &mut egui::Ui, state: &mut ViewState) {
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut state.follow, "follow")
+            .on_hover_text("Keep the cars in the centre of the view. Dragging the view turns this off.");
+        ui.checkbox(&mut state.axle_arrows, "axle arrows").on_hover_text(
+            "At each axle: wheel heading (black), velocity (green), the slip angle between them (yellow) \
+             and the axle's lateral tire force (red).",
+        );
+        if ui.small_button("−").on_hover_text("Zoom out (or use the mouse wheel over the view)").clicked() {
+            state.camera = Camera { metres_per_px: state.camera.metres_per_px * 1.5, ..state.camera }.sanitized();
+        }
+        if ui.small_button("+").on_hover_text("Zoom in (or use the mouse wheel over the view)").clicked() {
+            state.camera = Camera { metres_per_px: state.camera.metres_per_px / 1.5, ..state.camera }.sanitized();
+        }
+        ui.weak("drag to pan, wheel to zoom");
+    });
+}
+
+/// Text drawn over the view.
+#[derive(Clone, Debug, Default)]
+pub struct Overlay {
+    /// Lines in red at the top left (divergence notices).
+    pub warnings: Vec<String>,
+    /// Which models are shown, for the legend.
+    pub models: Vec<ModelKind>,
+}
+
+/// The view itself, filling the rest of `ui`. Returns the rectangle it drew in.
+pub fn top_down_ui(
+    ui: &mut egui::Ui,
+    state: &mut ViewState,
+    params: &VehicleParams,
+    cars: &[CarInput<'_>],
+    cones: &[[f64; 2]],
+    overlay: &Overlay,
+) -> Rect {
+    let (rect, response) = ui.allocate_exact_size(ui.available_size().max(vec2(64.0, 64.0)), Sense::click_and_drag());
+    if response.dragged() && response.drag_delta() != egui::Vec2::ZERO {
+        // Panning starts from what is on screen, then leaves the camera where the user puts it.
+        state.camera = state.drawn_camera.panned_by_px(response.drag_delta());
+        state.follow = false;
+    }
+    if response.hovered() {
+        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        let factor = f64::from(pinch) * (f64::from(scroll) / 200.0).exp();
+        if (factor - 1.0).abs() > 1e-6 {
+            let anchor = if state.follow { rect.center() } else { response.hover_pos().unwrap_or(rect.center()) };
+            state.camera = state.camera.zoomed_about(rect, anchor, factor);
+        }
+    }
+    state.camera = state.camera.sanitized();
+    let camera = if state.follow { follow_camera(state.camera, cars, rect) } else { state.camera };
+    state.drawn_camera = camera;
+    state.drawn_rect = rect;
+
+    let scene = build_scene(&ViewState { camera, ..*state }, params, cars, cones);
+    let painter = ui.painter_at(rect);
+    painter.add(top_down_callback(ui.scope_id().with("top-down"), rect, scene));
+    scale_bar_ui(&painter, &camera, rect);
+    legend_ui(&painter, rect, overlay);
+    let mut y = rect.top() + 8.0;
+    for warning in &overlay.warnings {
+        // Left of the legend, which takes the top right.
+        let wrap = (rect.width() - 150.0).max(100.0);
+        let galley = painter.layout(warning.clone(), FontId::proportional(14.0), Color32::from_rgb(170, 0, 0), wrap);
+        let text_rect = Rect::from_min_size(pos2(rect.left() + 10.0, y), galley.size());
+        painter.rect_filled(text_rect.expand(4.0), 3.0, Color32::from_rgba_unmultiplied(255, 255, 255, 220));
+        painter.galley(text_rect.min, galley, Color32::from_rgb(170, 0, 0));
+        y = text_rect.bottom() + 10.0;
+    }
+    rect
+}
+
+/// A bar of a round length at the bottom left, with its length as text.
+fn scale_bar_ui(painter: &egui::Painter, camera: &Camera, rect: Rect) {
+    let bar = camera.scale_bar((rect.width() * 0.3).clamp(40.0, 200.0));
+    let ink = Color32::from_gray(25);
+    let left = rect.left_bottom() + vec2(14.0, -14.0);
+    let right = left + vec2(bar.length_px, 0.0);
+    painter.line_segment([left, right], Stroke::new(2.0, ink));
+    for end in [left, right] {
+        painter.line_segment([end, end - vec2(0.0, 6.0)], Stroke::new(2.0, ink));
+    }
+    painter.text(left - vec2(0.0, 8.0), Align2::LEFT_BOTTOM, bar.label, FontId::proportional(13.0), ink);
+}
+
+/// Which colour is which model, at the top right.
+fn legend_ui(painter: &egui::Painter, rect: Rect, overlay: &Overlay) {
+    let mut y = rect.top() + 10.0;
+    for &kind in &overlay.models {
+        let swatch = Rect::from_min_size(pos2(rect.right() - 96.0, y), vec2(14.0, 10.0));
+        painter.rect_filled(swatch, 2.0, model_colour32(kind));
+        painter.text(
+            swatch.right_center() + vec2(6.0, 0.0),
+            Align2::LEFT_CENTER,
+            model_label(kind),
+            FontId::proportional(13.0),
+            Color32::from_gray(25),
+        );
+        y += 18.0;
+    }
+}
