@@ -567,12 +567,12 @@ fn pick<'a>(kind: ModelKind, linear: &'a History, nonlinear: &'a History) -> &'a
     }
 }
 
-/// The slalom preset's speed, km/h: 18 m cones are a 50–65 km/h test; at 50 km/h a steer of a few
-/// degrees weaves the car clear of the cones within the linear range.
+/// The slalom preset's speed, km/h. 18 m cones are a 50–65 km/h test; at 50 km/h the steer frequency is
+/// 0.39 Hz and weaving about ±1 m around the cones takes about 0.6 g.
 pub const SLALOM_SPEED_KMH: f64 = 50.0;
 
-/// The slalom preset's steer magnitude, degrees.
-pub const SLALOM_MAGNITUDE_DEG: f64 = 3.0;
+/// The slalom preset's steer magnitude, degrees: about ±1 m of weave for the thesis sedan at 50 km/h.
+pub const SLALOM_MAGNITUDE_DEG: f64 = 4.0;
 
 /// The live run for some settings, at their time scale and pause state.
 fn live_run(settings: &Settings) -> Result<LiveRun, ParamError> {

@@ -182,6 +182,8 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
             .y_axis_min_width(44.0)
             .x_axis_label(if last { "t (s)" } else { "" })
             .x_grid_spacer(time_grid(window))
+            .y_grid_spacer(value_grid)
+            .y_axis_formatter(tick_label)
             .show(ui, |plot_ui| {
                 plot_ui.set_plot_bounds(PlotBounds::from_min_max([t0, y0], [t1, y1]));
                 plot_ui.hline(HLine::new("", 0.0).color(Color32::from_gray(150)).width(1.0).allow_hover(false));
@@ -198,6 +200,39 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
 fn time_grid(window_s: f64) -> Box<dyn Fn(GridInput) -> Vec<GridMark>> {
     let minor = nice_ceil(window_s / 20.0);
     egui_plot::uniform_grid_spacer(move |_| [minor, 4.0 * minor, 20.0 * minor])
+}
+
+/// A tick label with as many decimals as the grid step needs.
+fn tick_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 6.0) as usize;
+    super::format::finite(mark.value, decimals, "")
+}
+
+/// Grid lines for a value axis: labelled lines at a round step (1, 2 or 5 × 10ⁿ) giving about five of
+/// them across the range, and faint lines between.
+#[allow(clippy::needless_pass_by_value)] // egui_plot's grid-spacer signature
+fn value_grid(input: GridInput) -> Vec<GridMark> {
+    let (lo, hi) = input.bounds;
+    if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+        return Vec::new();
+    }
+    let step = nice_ceil((hi - lo) / 5.0);
+    let mantissa = step / 10f64.powf(step.log10().floor());
+    let minor = if (mantissa - 2.0).abs() < 1e-9 { step / 4.0 } else { step / 5.0 };
+    let mut marks = Vec::new();
+    #[allow(clippy::cast_possible_truncation)]
+    let (first, last) = ((lo / minor).ceil() as i64, (hi / minor).floor() as i64);
+    if last - first > 1000 {
+        return marks;
+    }
+    for i in first..=last {
+        #[allow(clippy::cast_precision_loss)]
+        let value = i as f64 * minor;
+        let on_step = ((value / step) - (value / step).round()).abs() < 1e-6;
+        marks.push(GridMark { value, step_size: if on_step { step } else { minor } });
+    }
+    marks
 }
 
 /// A y range around [lo, hi] and zero, with 8 % margins, at least 1e-3 wide.
@@ -303,7 +338,8 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
     });
     let height = ((ui.available_height() - ui.spacing().item_spacing.y) / 2.0).max(60.0);
     let (lo_hz, hi_hz) = BODE_BAND_HZ;
-    let x_bounds = (lo_hz.log10(), hi_hz.log10());
+    // A little room beyond the band, so the end decades' labels are not cut.
+    let x_bounds = (lo_hz.log10() - 0.05, hi_hz.log10() + 0.12);
     let markers = |plot_ui: &mut egui_plot::PlotUi<'_>| {
         if let Some(f) = sine_hz.filter(|f| f.is_finite() && *f > 0.0) {
             plot_ui.vline(
@@ -329,6 +365,8 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
         .x_axis_formatter(decade_label)
         .show_axes([false, true])
         .y_axis_label(gain_label)
+        .y_grid_spacer(value_grid)
+        .y_axis_formatter(tick_label)
         .y_axis_min_width(44.0)
         .default_x_bounds(x_bounds.0, x_bounds.1)
         .label_formatter(|hover| log_f_label(hover, "gain", 4))
@@ -422,6 +460,10 @@ pub fn pole_zero_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .x_axis_label("Re s (rad/s)")
+        .x_grid_spacer(value_grid)
+        .x_axis_formatter(tick_label)
+        .y_grid_spacer(value_grid)
+        .y_axis_formatter(tick_label)
         .y_axis_label("Im s (rad/s)")
         .y_axis_min_width(44.0)
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
@@ -433,8 +475,7 @@ pub fn pole_zero_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures)
         })
         .show(ui, |plot_ui| {
             plot_ui.set_plot_bounds(PlotBounds::from_min_max([left, -half_height], [right, half_height]));
-            plot_ui
-                .vline(VLine::new("imaginary axis", 0.0).color(Color32::from_gray(40)).width(1.5).allow_hover(false));
+            plot_ui.vline(VLine::new("", 0.0).color(Color32::from_gray(40)).width(1.5).allow_hover(false));
             plot_ui.hline(HLine::new("", 0.0).color(Color32::from_gray(160)).width(1.0).allow_hover(false));
             for line in locus {
                 plot_ui.line(

@@ -1,0 +1,351 @@
+//! The visualiser, headless, on the software adapter: snapshots of the main layouts (egui_kittest with
+//! wgpu, reference PNGs in tests/snapshots/), facts the picture must show whatever the reference says (the
+//! car where the simulation put it, the trail along the computed path, a right turn curving right), a
+//! scripted interaction (oversteer preset, speed past the critical speed, the readout says unstable), and
+//! `yawlab screenshot` writing a PNG of the requested size.
+//!
+//! Deterministic: the app's simulation runs only when told, in fixed 1 ms steps, with no clock.
+//! `UPDATE_SNAPSHOTS=1` rewrites the references. No adapter is a failure naming the package to install;
+//! only `YAWLAB_SKIP_GPU_TESTS=1` skips.
+#![cfg(feature = "gui")]
+// A panic in a test is a failed test, not a crashed user session.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::{Harness, SnapshotOptions};
+use yawlab::model::{ModelKind, kmh_to_mps, preset};
+use yawlab::render::gpu;
+use yawlab::render::offscreen::RgbaImage;
+use yawlab::render::top_down::{self, TopDownResources, world_to_screen_px};
+use yawlab::sim::live::ModelChoice;
+use yawlab::ui::{InputKind, InputSettings, PlotTab, Settings, YawlabApp};
+
+const SIZE: [f32; 2] = [1280.0, 800.0];
+
+/// Per-pixel colour tolerance (egui_kittest's weighted YIQ distance; its default) and how many pixels of
+/// the 1 024 000 may exceed it: a few edge pixels, for a different Mesa rasteriser version.
+fn snapshot_options() -> SnapshotOptions {
+    SnapshotOptions::new().threshold(0.6).max_failed_pixels(64)
+}
+
+/// False (after saying so loudly) when the user opted out of GPU tests; a missing adapter fails.
+fn gpu_or_skip(test: &str) -> bool {
+    if std::env::var("YAWLAB_SKIP_GPU_TESTS").is_ok_and(|v| v == "1") {
+        eprintln!(
+            "\n!!!!!!!! SKIPPED GPU TEST `{test}`: YAWLAB_SKIP_GPU_TESTS=1 is set. Nothing was rendered. !!!!!!!!\n"
+        );
+        return false;
+    }
+    if let Err(e) = gpu::headless_device() {
+        panic!(
+            "{test}: {e}\n(no GPU adapter: install `{}`, or set YAWLAB_SKIP_GPU_TESTS=1 to skip GPU tests)",
+            gpu::SOFTWARE_DRIVER_PACKAGE
+        );
+    }
+    true
+}
+
+/// A kittest harness running the app's whole frame on wgpu, with the top-down view's resources.
+fn harness(app: YawlabApp) -> Harness<'static, YawlabApp> {
+    let render_state = egui_kittest::wgpu::create_render_state(
+        egui_kittest::wgpu::default_wgpu_setup(),
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    );
+    TopDownResources::register_with_eframe(&render_state);
+    Harness::builder()
+        .with_size(SIZE)
+        .with_pixels_per_point(1.0)
+        .with_options(snapshot_options())
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(render_state))
+        .build_ui_state(|ui, app: &mut YawlabApp| app.app_ui(ui), app)
+}
+
+fn app_at(settings: Settings, t_s: f64) -> YawlabApp {
+    let mut app = YawlabApp::deterministic(settings).unwrap();
+    app.run_to(t_s);
+    app
+}
+
+// ---------------------------------------------------------------------------------------------
+// Snapshots
+
+#[test]
+fn snapshot_thesis_sedan_time_plots() {
+    if !gpu_or_skip("snapshot_thesis_sedan_time_plots") {
+        return;
+    }
+    let mut h = harness(app_at(Settings::default(), 3.0));
+    h.run();
+    h.snapshot("thesis_sedan_time_plots");
+}
+
+#[test]
+fn snapshot_bode_and_pole_zero() {
+    if !gpu_or_skip("snapshot_bode_and_pole_zero") {
+        return;
+    }
+    let settings =
+        Settings { input: InputSettings { kind: InputKind::Sine, ..InputSettings::default() }, ..Settings::default() };
+    let mut app = app_at(settings, 2.0);
+    app.set_tab(PlotTab::Bode);
+    let mut h = harness(app);
+    h.run();
+    h.snapshot("thesis_sedan_bode");
+    h.state_mut().set_tab(PlotTab::PoleZero);
+    h.run();
+    h.snapshot("thesis_sedan_pole_zero");
+}
+
+#[test]
+fn snapshot_oversteer_past_critical_speed_diverges() {
+    if !gpu_or_skip("snapshot_oversteer_past_critical_speed_diverges") {
+        return;
+    }
+    let mut params = preset("oversteer-sedan").unwrap();
+    params.speed_mps = kmh_to_mps(160.0);
+    let mut app = app_at(Settings { params, ..Settings::default() }, 5.5);
+    app.set_preset_label("oversteer-sedan");
+    let mut h = harness(app);
+    h.run();
+    h.snapshot("oversteer_160_kmh_spinning");
+}
+
+#[test]
+fn snapshot_slalom() {
+    if !gpu_or_skip("snapshot_slalom") {
+        return;
+    }
+    let params = Settings::default().params.with_speed_mps(kmh_to_mps(50.0));
+    let settings = Settings { params, input: InputSettings::slalom(4.0), ..Settings::default() };
+    let mut h = harness(app_at(settings, 8.0));
+    h.run();
+    h.snapshot("thesis_sedan_slalom_50_kmh");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Facts of the picture, without a reference image
+
+/// The app's frame rendered off-screen as `yawlab screenshot` does, at one point per pixel.
+fn render(app: &mut YawlabApp) -> RgbaImage {
+    yawlab::ui::offscreen::render_app(app, SIZE[0] as u32, SIZE[1] as u32, 1.0).unwrap()
+}
+
+fn rgba8(c: [f32; 4]) -> [u8; 4] {
+    c.map(|v| (v * 255.0).round() as u8)
+}
+
+fn close(a: [u8; 4], b: [u8; 4], tolerance: u8) -> bool {
+    a.iter().zip(b).take(3).all(|(&x, y)| x.abs_diff(y) <= tolerance)
+}
+
+/// `colour` at `alpha` over `under`, as the blend of sRGB-encoded bytes the renderer does.
+fn over(colour: [u8; 4], alpha: f32, under: [u8; 4]) -> [u8; 4] {
+    let mix = |c: u8, u: u8| (alpha * f32::from(c) + (1.0 - alpha) * f32::from(u)).round() as u8;
+    [mix(colour[0], under[0]), mix(colour[1], under[1]), mix(colour[2], under[2]), 255]
+}
+
+fn linear_only(settings: Settings) -> Settings {
+    Settings { models: ModelChoice::Linear, ..settings }
+}
+
+#[test]
+fn the_car_is_drawn_where_the_simulation_put_it() {
+    if !gpu_or_skip("the_car_is_drawn_where_the_simulation_put_it") {
+        return;
+    }
+    let mut app = app_at(linear_only(Settings::default()), 4.0);
+    app.view_mut().axle_arrows = false;
+    let image = render(&mut app);
+    let view = *app.view();
+    let s = *app.history(ModelKind::Linear).latest().unwrap();
+    assert!((s.t_s - 4.0).abs() < 1e-9);
+    let body = rgba8(top_down::LINEAR_MODEL_COLOUR);
+    // Points on the body: the CG, and 0.45 m to its right and left (ψ from world X; the car's right axis
+    // is (−sin ψ, cos ψ)). Along the axis are the windscreen and the rear window.
+    let (sin, cos) = s.psi_rad.sin_cos();
+    for right_m in [-0.45, 0.0, 0.45] {
+        let p = world_to_screen_px(&view.drawn_camera, view.drawn_rect, [s.x_m - right_m * sin, s.y_m + right_m * cos]);
+        assert!(view.drawn_rect.contains(p), "car at {p:?} outside the view {:?}", view.drawn_rect);
+        let pixel = image.pixel(p.x as u32, p.y as u32).unwrap();
+        assert!(close(pixel, body, 3), "{right_m} m right of the CG at {p:?}: {pixel:?}, expected the body {body:?}");
+    }
+    // 3 m to the side of the car there is no car.
+    let side = world_to_screen_px(&view.drawn_camera, view.drawn_rect, [s.x_m - 3.0 * sin, s.y_m + 3.0 * cos]);
+    let pixel = image.pixel(side.x as u32, side.y as u32).unwrap();
+    assert!(!close(pixel, body, 30), "3 m beside the car at {side:?} shows the body colour {pixel:?}");
+}
+
+#[test]
+fn the_trail_follows_the_computed_path() {
+    if !gpu_or_skip("the_trail_follows_the_computed_path") {
+        return;
+    }
+    let mut app = app_at(linear_only(Settings::default()), 6.0);
+    app.view_mut().axle_arrows = false;
+    // Zoomed out to show about 3 s of the path.
+    app.view_mut().camera.metres_per_px = 0.15;
+    let image = render(&mut app);
+    let view = *app.view();
+    let colour = rgba8(top_down::LINEAR_MODEL_COLOUR);
+    // The trail is drawn at alpha 0.8 over the ground or a grid line.
+    let under = [top_down::palette::GROUND, top_down::palette::GRID_MINOR, top_down::palette::GRID_MAJOR].map(rgba8);
+    let trail_colours = under.map(|u| over(colour, 0.8, u));
+    let rect = view.drawn_rect.shrink(4.0);
+    let mut checked = 0;
+    // Every 50 ms of the path, away from the car itself (its last 0.3 s, ~3 car lengths at 100 km/h).
+    for s in app.history(ModelKind::Linear).iter().step_by(50).filter(|s| s.t_s < 5.7) {
+        let p = world_to_screen_px(&view.drawn_camera, view.drawn_rect, [s.x_m, s.y_m]);
+        if !rect.contains(p) {
+            continue;
+        }
+        let pixel = image.pixel(p.x as u32, p.y as u32).unwrap();
+        assert!(
+            trail_colours.iter().any(|&c| close(pixel, c, 4)),
+            "path at t = {:.2} s, {p:?}: {pixel:?}, expected the trail {trail_colours:?}",
+            s.t_s
+        );
+        checked += 1;
+    }
+    assert!(checked >= 15, "only {checked} path points were inside the view");
+}
+
+/// Screen positions (x right, y down) of the pixels showing the linear car's colour, solid or as trail.
+fn blue_pixels(image: &RgbaImage, rect: egui::Rect) -> Vec<(f32, f32)> {
+    let colour = rgba8(top_down::LINEAR_MODEL_COLOUR);
+    let trail = over(colour, 0.8, rgba8(top_down::palette::GROUND));
+    let mut out = Vec::new();
+    for y in rect.top() as u32..rect.bottom() as u32 {
+        for x in rect.left() as u32..rect.right() as u32 {
+            let p = image.pixel(x, y).unwrap();
+            if close(p, colour, 3) || close(p, trail, 3) {
+                out.push((x as f32, y as f32));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn positive_steer_turns_right_on_screen_and_negative_left() {
+    if !gpu_or_skip("positive_steer_turns_right_on_screen_and_negative_left") {
+        return;
+    }
+    for (steer_deg, right) in [(4.0, true), (-4.0, false)] {
+        let params = Settings::default().params.with_speed_mps(kmh_to_mps(40.0));
+        let input = InputSettings { kind: InputKind::Step, magnitude_deg: steer_deg, ..InputSettings::default() };
+        let mut app = app_at(linear_only(Settings { params, input, ..Settings::default() }), 3.0);
+        app.view_mut().axle_arrows = false;
+        let image = render(&mut app);
+        let rect = app.view().drawn_rect;
+        let blue = blue_pixels(&image, rect);
+        assert!(blue.len() > 500, "{} blue pixels", blue.len());
+        // The car started heading up the screen; the start of the trail is its lowest point. A right turn
+        // leaves everything after it to the right of it, a left turn to the left.
+        let start = blue.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        let top = blue.iter().map(|p| p.1).fold(f32::INFINITY, f32::min);
+        let ahead: Vec<f32> = blue.iter().filter(|p| p.1 < top + 20.0).map(|p| p.0).collect();
+        let ahead_x = ahead.iter().sum::<f32>() / ahead.len() as f32;
+        println!("steer {steer_deg}: trail starts at {start:?}, leads to x = {ahead_x:.0} near the top");
+        if right {
+            assert!(
+                ahead_x > start.0 + 40.0,
+                "positive steer: the car at x {ahead_x} is not right of its start {start:?}"
+            );
+        } else {
+            assert!(
+                ahead_x < start.0 - 40.0,
+                "negative steer: the car at x {ahead_x} is not left of its start {start:?}"
+            );
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Interaction
+
+#[test]
+fn dragging_the_speed_past_the_critical_speed_says_unstable_and_the_car_diverges() {
+    if !gpu_or_skip("dragging_the_speed_past_the_critical_speed_says_unstable_and_the_car_diverges") {
+        return;
+    }
+    let mut h = harness(app_at(Settings::default(), 0.5));
+    h.run();
+    assert!(h.query_by_label_contains("stable at 100.0 km/h").is_some());
+
+    // Load the oversteer preset from the picker.
+    h.get_by_label("preset").click();
+    h.run();
+    h.get_by_label("oversteer-sedan").click();
+    h.run();
+    assert!(h.query_by_label("143.3 km/h").is_some(), "the critical speed of the oversteer preset is shown");
+    assert!(h.query_by_label_contains("UNSTABLE").is_none());
+
+    // Drag the speed slider's knob to the right end of its rail.
+    let rail = h.get_by_role_and_label(egui::Role::Slider, "speed").rect();
+    let from = egui::pos2(rail.left() + rail.width() * (100.0 - 5.0) / 245.0, rail.center().y);
+    let to = egui::pos2(rail.right() + 40.0, rail.center().y);
+    h.hover_at(from);
+    h.drag_at(from);
+    h.run();
+    for i in 1..=10 {
+        h.hover_at(from + (to - from) * (i as f32 / 10.0));
+        h.run();
+    }
+    h.drop_at(to);
+    h.run();
+    let speed_kmh = h.state().settings().params.speed_mps * 3.6;
+    assert!(speed_kmh > 143.3, "the slider went to {speed_kmh} km/h");
+    assert!(
+        h.query_by_label_contains("UNSTABLE above the critical speed (143.3 km/h)").is_some(),
+        "the readout says unstable"
+    );
+
+    // The running linear car's yaw rate diverges; the core stops it and the UI says so and offers Reset.
+    h.state_mut().run_to(30.0);
+    h.run();
+    assert!(h.query_by_label_contains("linear car: diverged at t =").is_some(), "divergence notice");
+    h.get_all_by_label("reset").next().unwrap().click();
+    h.run();
+    h.state_mut().run_to(0.5);
+    h.run();
+    assert!(h.query_by_label_contains("diverged").is_none(), "reset clears the divergence");
+    assert!(h.state().time_s() <= 0.5 + 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The screenshot command
+
+#[test]
+fn the_screenshot_command_writes_a_png_of_the_requested_size() {
+    if !gpu_or_skip("the_screenshot_command_writes_a_png_of_the_requested_size") {
+        return;
+    }
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("yawlab-screenshot-test.png");
+    let _ = std::fs::remove_file(&out);
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_yawlab"))
+        .args(["screenshot", "--preset", "oversteer-sedan", "--speed", "120", "--input", "sine", "--at", "1.5"])
+        .args(["--size", "640x400"])
+        .arg(&out)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).unwrap()));
+    let reader = decoder.read_info().unwrap();
+    let info = reader.info();
+    assert_eq!((info.width, info.height), (640, 400));
+}
+
+#[test]
+fn without_a_display_the_window_command_names_the_headless_commands() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_yawlab"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("yawlab metrics | bode | simulate | sweep | screenshot"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
