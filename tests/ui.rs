@@ -57,7 +57,15 @@ fn harness(app: YawlabApp) -> Harness<'static, YawlabApp> {
         .with_pixels_per_point(1.0)
         .with_options(snapshot_options())
         .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(render_state))
-        .build_ui_state(|ui, app: &mut YawlabApp| app.app_ui(ui), app)
+        .build_ui_state(
+            |ui, app: &mut YawlabApp| {
+                // What eframe's clear colour does in the window: the harness clears to transparent.
+                let fill = ui.visuals().panel_fill;
+                ui.painter().rect_filled(ui.max_rect(), 0.0, fill);
+                app.app_ui(ui);
+            },
+            app,
+        )
 }
 
 fn app_at(settings: Settings, t_s: f64) -> YawlabApp {
@@ -310,6 +318,29 @@ fn dragging_the_speed_past_the_critical_speed_says_unstable_and_the_car_diverges
     h.run();
     assert!(h.query_by_label_contains("diverged").is_none(), "reset clears the divergence");
     assert!(h.state().time_s() <= 0.5 + 1e-9);
+}
+
+#[test]
+fn f12_saves_a_png_of_the_window_and_says_where() {
+    if !gpu_or_skip("f12_saves_a_png_of_the_window_and_says_where") {
+        return;
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("yawlab-f12-screenshots");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut app = app_at(Settings::default(), 1.0);
+    app.set_screenshot_dir(&dir);
+    let mut h = harness(app);
+    h.run();
+    h.key_press(egui::Key::F12);
+    h.run();
+    let (message, saved) = h.state().screenshot_message().cloned().expect("a screenshot message");
+    assert!(saved, "{message}");
+    let path = dir.join("yawlab-1.png");
+    assert!(message.contains(&path.display().to_string()), "{message}");
+    assert!(h.query_by_label_contains("saved ").is_some(), "the toolbar tells the path");
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&path).unwrap()));
+    let info = decoder.read_info().unwrap().info().clone();
+    assert_eq!((info.width, info.height), (1280, 800));
 }
 
 // ---------------------------------------------------------------------------------------------

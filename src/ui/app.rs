@@ -67,12 +67,13 @@ struct Screenshots {
     sender: Sender<Arc<egui::ColorImage>>,
     receiver: Receiver<Arc<egui::ColorImage>>,
     message: Option<(String, bool)>,
+    dir: std::path::PathBuf,
 }
 
 impl Default for Screenshots {
     fn default() -> Self {
         let (sender, receiver) = channel();
-        Self { sender, receiver, message: None }
+        Self { sender, receiver, message: None, dir: std::path::PathBuf::from("screenshots") }
     }
 }
 
@@ -234,6 +235,18 @@ impl YawlabApp {
         &mut self.view
     }
 
+    /// Where the screenshot button and F12 write (default `screenshots/`, relative to the working
+    /// directory).
+    pub fn set_screenshot_dir(&mut self, dir: impl Into<std::path::PathBuf>) {
+        self.screenshots.dir = dir.into();
+    }
+
+    /// The last screenshot's outcome as shown in the toolbar: the message, and whether it was saved.
+    #[must_use]
+    pub fn screenshot_message(&self) -> Option<&(String, bool)> {
+        self.screenshots.message.as_ref()
+    }
+
     /// Shows a plot tab.
     pub fn set_tab(&mut self, tab: PlotTab) {
         self.tab = tab;
@@ -333,7 +346,9 @@ impl YawlabApp {
             .collect()
     }
 
-    /// The whole frame, inside `ui` (eframe's root ui, or a test harness's).
+    /// The whole frame, inside `ui` (eframe's root ui, or a test harness's). Panels are not filled: the
+    /// caller clears the target to [`egui::Visuals::panel_fill`] (eframe does, from
+    /// [`eframe::App::clear_color`]).
     pub fn app_ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         if !self.styled {
@@ -352,15 +367,22 @@ impl YawlabApp {
         }
         self.drain();
 
-        egui::Panel::left("controls").resizable(true).default_size(340.0).min_size(280.0).show(ui, |ui| {
+        // Panels are not filled: the window is cleared to the panel colour (`clear_color`), so no layer of
+        // fill covers the screen. On a software rasteriser that is most of a frame's cost.
+        let side = egui::Frame::side_top_panel(ui.style()).fill(Color32::TRANSPARENT);
+        egui::Panel::left("controls").resizable(true).default_size(340.0).min_size(280.0).frame(side).show(ui, |ui| {
             egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| self.side_panel_ui(ui));
         });
-        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar_ui(ui));
+        egui::Panel::top("toolbar").frame(side).show(ui, |ui| self.toolbar_ui(ui));
         let plots_width = (ui.available_width() * 0.48).max(300.0);
-        egui::Panel::right("plots").resizable(true).default_size(plots_width).min_size(260.0).show(ui, |ui| {
-            self.plots_ui(ui);
-        });
-        egui::CentralPanel::default().frame(egui::Frame::central_panel(ui.style()).inner_margin(4.0)).show(ui, |ui| {
+        egui::Panel::right("plots").resizable(true).default_size(plots_width).min_size(260.0).frame(side).show(
+            ui,
+            |ui| {
+                self.plots_ui(ui);
+            },
+        );
+        let central = egui::Frame::central_panel(ui.style()).inner_margin(4.0).fill(Color32::TRANSPARENT);
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
             self.view_ui(ui);
         });
 
@@ -551,7 +573,7 @@ impl YawlabApp {
 
     fn save_screenshots(&mut self) {
         while let Ok(image) = self.screenshots.receiver.try_recv() {
-            self.screenshots.message = Some(match save_screenshot(&image) {
+            self.screenshots.message = Some(match save_screenshot(&self.screenshots.dir, &image) {
                 Ok(path) => (format!("saved {path}"), true),
                 Err(e) => (format!("screenshot not saved: {e}"), false),
             });
@@ -582,10 +604,9 @@ fn live_run(settings: &Settings) -> Result<LiveRun, ParamError> {
     Ok(run)
 }
 
-/// Writes a window screenshot to `screenshots/yawlab-<n>.png` (the first free n) and returns the path.
+/// Writes a window screenshot to `<dir>/yawlab-<n>.png` (the first free n) and returns the path.
 #[cfg(not(target_arch = "wasm32"))]
-fn save_screenshot(image: &egui::ColorImage) -> Result<String, String> {
-    let dir = std::path::Path::new("screenshots");
+fn save_screenshot(dir: &std::path::Path, image: &egui::ColorImage) -> Result<String, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let path = (1..100_000)
         .map(|n| dir.join(format!("yawlab-{n}.png")))
@@ -601,7 +622,7 @@ fn save_screenshot(image: &egui::ColorImage) -> Result<String, String> {
 }
 
 #[cfg(target_arch = "wasm32")]
-fn save_screenshot(_image: &egui::ColorImage) -> Result<String, String> {
+fn save_screenshot(_dir: &std::path::Path, _image: &egui::ColorImage) -> Result<String, String> {
     Err("the browser build cannot write files".to_owned())
 }
 

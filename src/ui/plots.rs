@@ -171,6 +171,7 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
         }
         let (y0, y1) = padded_range(lo, hi);
         Plot::new(("time plot", channel))
+            .show_background(false)
             .height(height)
             .allow_drag(false)
             .allow_zoom(false)
@@ -336,6 +337,12 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
         ui.checkbox(&mut state.gain_db, "dB")
             .on_hover_text("Gain in decibels (20·log10 of the gain in the unit shown).");
     });
+    if !figures.speed.stable {
+        ui.colored_label(
+            Color32::from_rgb(200, 0, 0),
+            "Unstable at this speed: this is the transfer function's response, not one the car can settle into.",
+        );
+    }
     let height = ((ui.available_height() - ui.spacing().item_spacing.y) / 2.0).max(60.0);
     let (lo_hz, hi_hz) = BODE_BAND_HZ;
     // A little room beyond the band, so the end decades' labels are not cut.
@@ -359,6 +366,7 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
     let gain_db = state.gain_db;
     let gain_label = if gain_db { "gain (dB)" } else { "gain" };
     Plot::new("bode gain")
+        .show_background(false)
         .height(height)
         .legend(Legend::default().position(egui_plot::Corner::RightTop))
         .x_grid_spacer(log_grid)
@@ -386,6 +394,7 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
             markers(plot_ui);
         });
     Plot::new("bode phase")
+        .show_background(false)
         .height(height)
         .x_grid_spacer(log_grid)
         .x_axis_formatter(decade_label)
@@ -454,6 +463,7 @@ pub fn pole_zero_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures)
             .collect()
     });
     Plot::new("pole zero")
+        .show_background(false)
         .height(ui.available_height().max(80.0))
         .allow_drag(false)
         .allow_zoom(false)

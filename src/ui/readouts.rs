@@ -46,7 +46,7 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
     ui.label(RichText::new(verdict).strong().color(if stable { STABLE_GREEN } else { UNSTABLE_RED }))
         .on_hover_text("Both poles in the left half-plane: any disturbance dies out. Above the critical speed one pole is positive and the yaw rate grows without bound.");
 
-    egui::Grid::new("handling figures").num_columns(2).striped(true).show(ui, |ui| {
+    egui::Grid::new("handling figures").num_columns(2).show(ui, |ui| {
         let kus_deg_per_g = deg(h.understeer_gradient_rad_per_g);
         let word = h.character.word();
         row(
@@ -110,7 +110,7 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
     let g = &figures.gains.steer;
     // Per rad of steer in the core; per degree here. Angles and rates per angle read the same in degrees.
     let per_deg = 1f64.to_radians();
-    egui::Grid::new("steady-state gains").num_columns(2).striped(true).show(ui, |ui| {
+    egui::Grid::new("steady-state gains").num_columns(2).show(ui, |ui| {
         row(ui, "β/δ", number(g.sideslip_rad, 3, "deg/deg"), "Sideslip angle per degree of steer.");
         row(ui, "r/δ", number(g.yaw_rate_radps, 3, "(deg/s)/deg"), "Yaw rate per degree of steer.");
         row(

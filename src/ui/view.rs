@@ -51,7 +51,8 @@ impl Default for ViewState {
 }
 
 /// The camera that shows `cars` in `rect`: centred on all of them at the user's zoom, zoomed out (up to
-/// [`MAX_FIT_ZOOM_OUT`]) when they do not fit, else centred on the ones still running.
+/// [`MAX_FIT_ZOOM_OUT`]) when they do not fit; past that, on the first car still running (the linear one
+/// when both run, so a linear car spinning up stays in view until the core stops it).
 #[must_use]
 pub fn follow_camera(user: Camera, cars: &[CarInput<'_>], rect: Rect) -> Camera {
     let points: Vec<[f64; 2]> = cars.iter().filter_map(|c| c.history.latest()).map(|s| [s.x_m, s.y_m]).collect();
@@ -72,8 +73,9 @@ pub fn follow_camera(user: Camera, cars: &[CarInput<'_>], rect: Rect) -> Camera 
         let centre = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
         return Camera { center_m: centre, metres_per_px: user.metres_per_px.max(needed) }.sanitized();
     }
-    let centre = follow_point_m(cars).unwrap_or(user.center_m);
-    Camera { center_m: centre, metres_per_px: user.metres_per_px * MAX_FIT_ZOOM_OUT }.sanitized()
+    let lead = cars.iter().find(|c| !c.stopped).or_else(|| cars.first()).and_then(|c| c.history.latest());
+    let centre = lead.map_or(user.center_m, |s| [s.x_m, s.y_m]);
+    Camera { center_m: centre, metres_per_px: user.metres_per_px }.sanitized()
 }
 
 /// The colour of a model's car, trail and plot lines (sRGB).

@@ -1,0 +1,104 @@
+//! A visualiser frame at 1280 × 800 with 20 s of 1 kHz history for both models: the CPU work of building
+//! the UI (layout, plots decimated per pixel column, the scene) and tessellating it, the top-down scene's
+//! own tessellation (done in the paint callback's prepare), and, on the software adapter, the whole frame
+//! rendered off-screen beside a bare frame with one label (both include the 4 MB read-back).
+#![allow(missing_docs, clippy::unwrap_used)]
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use yawlab::model::ModelKind;
+use yawlab::render::gpu::headless_device;
+use yawlab::render::offscreen::{OFFSCREEN_FORMAT, OffscreenTarget, egui_raw_input, egui_renderer, render_egui};
+use yawlab::render::top_down::{TopDownResources, tessellate};
+use yawlab::ui::view::{CarInput, build_scene};
+use yawlab::ui::{InputKind, InputSettings, Settings, YawlabApp};
+
+const W: u32 = 1280;
+const H: u32 = 800;
+
+/// A sine steer, so every plot has detail; 25 s run, so the 20 s history is full.
+fn busy_app() -> YawlabApp {
+    let settings =
+        Settings { input: InputSettings { kind: InputKind::Sine, ..InputSettings::default() }, ..Settings::default() };
+    let mut app = YawlabApp::deterministic(settings).unwrap();
+    app.run_to(25.0);
+    assert_eq!(app.history(ModelKind::Linear).len(), 20_001);
+    app
+}
+
+fn frame_cpu(c: &mut Criterion) {
+    let mut app = busy_app();
+    let ctx = egui::Context::default();
+    let input = || egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(W as f32, H as f32))),
+        ..Default::default()
+    };
+    for _ in 0..3 {
+        let _ = ctx.run_ui(input(), |ui| app.app_ui(ui));
+    }
+    c.bench_function("frame/cpu_ui_and_tessellation_1280x800_20s_history", |b| {
+        b.iter(|| {
+            let output = ctx.run_ui(input(), |ui| app.app_ui(ui));
+            black_box(ctx.tessellate(output.shapes, output.pixels_per_point))
+        });
+    });
+    let view = *app.view();
+    let params = app.settings().params.clone();
+    let cars: Vec<CarInput<'_>> = [ModelKind::Linear, ModelKind::Nonlinear]
+        .into_iter()
+        .map(|kind| CarInput { kind, history: app.history(kind), stopped: false })
+        .collect();
+    let mut vertices = Vec::new();
+    c.bench_function("frame/top_down_scene_build_and_tessellate", |b| {
+        b.iter(|| {
+            let scene = build_scene(&view, &params, &cars, &[]);
+            vertices.clear();
+            tessellate(&scene, [view.drawn_rect.width(), view.drawn_rect.height()], &mut vertices);
+            black_box(vertices.len())
+        });
+    });
+    println!("top-down vertices per frame: {}", vertices.len());
+}
+
+fn frame_gpu(c: &mut Criterion) {
+    let (device, queue, _) = headless_device().unwrap();
+    let target = OffscreenTarget::new(&device, W, H).unwrap();
+    let mut renderer = egui_renderer(&device);
+    TopDownResources::register(&mut renderer, &device, OFFSCREEN_FORMAT);
+    let mut app = busy_app();
+    let ctx = egui::Context::default();
+    let mut group = c.benchmark_group("frame_gpu_offscreen_lavapipe");
+    group.sample_size(20);
+    group.bench_function("yawlab_1280x800", |b| {
+        b.iter(|| {
+            let output = ctx.run_ui(egui_raw_input(&device, &target, 1.0, 0.0), |ui| app.app_ui(ui));
+            render_egui(&device, &queue, &mut renderer, &target, &ctx, output, wgpu::Color::BLACK).unwrap()
+        });
+    });
+    let bare = egui::Context::default();
+    group.bench_function("bare_label_1280x800", |b| {
+        b.iter(|| {
+            let output = bare.run_ui(egui_raw_input(&device, &target, 1.0, 0.0), |ui| {
+                egui::CentralPanel::default().show(ui, |ui| {
+                    ui.label("yawlab: a bare eframe window with one label");
+                });
+            });
+            render_egui(&device, &queue, &mut renderer, &target, &bare, output, wgpu::Color::BLACK).unwrap()
+        });
+    });
+    let empty = egui::Context::default();
+    group.bench_function("empty_1280x800", |b| {
+        b.iter(|| {
+            let output = empty.run_ui(egui_raw_input(&device, &target, 1.0, 0.0), |_| {});
+            render_egui(&device, &queue, &mut renderer, &target, &empty, output, wgpu::Color::BLACK).unwrap()
+        });
+    });
+    group.bench_function("readback_only_1280x800", |b| {
+        b.iter(|| target.read_rgba(&device, &queue).unwrap());
+    });
+    group.finish();
+}
+
+criterion_group!(benches, frame_cpu, frame_gpu);
+criterion_main!(benches);
