@@ -99,10 +99,17 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
             .fixed_decimals(0),
     )
     .on_hover_text("Yaw moment of inertia Izz about the vertical axis through the centre of gravity.");
+    let (lo, hi) = ranges::FRONT_WEIGHT_FRACTION;
     ui.add(
-        Slider::new(&mut p.front_weight_fraction, range(ranges::FRONT_WEIGHT_FRACTION))
-            .text("front weight")
-            .fixed_decimals(3),
+        Slider::from_get_set(100.0 * lo..=100.0 * hi, |v| {
+            if let Some(percent) = v {
+                p.front_weight_fraction = percent / 100.0;
+            }
+            100.0 * p.front_weight_fraction
+        })
+        .text("front weight")
+        .suffix(" %")
+        .fixed_decimals(1),
     )
     .on_hover_text(
         "Fraction f of the weight on the front axle. The centre of gravity is a = (1 − f)·L behind the front axle.",
@@ -171,33 +178,32 @@ pub fn input_ui(ui: &mut Ui, input: &mut InputSettings, speed_mps: f64) -> bool 
             slalom = true;
         }
     });
-    let steers = input.kind != InputKind::None;
-    ui.add_enabled(
-        steers,
-        Slider::new(&mut input.magnitude_deg, range(ranges::STEER_DEG))
-            .text("steer δ0")
-            .suffix(" deg")
-            .fixed_decimals(2),
-    )
-    .on_hover_text("Steer magnitude δ0 at the road wheels; positive steers right.");
+    // Only the sliders the chosen input uses are shown.
+    if input.kind != InputKind::None {
+        ui.add(
+            Slider::new(&mut input.magnitude_deg, range(ranges::STEER_DEG))
+                .text("steer δ0")
+                .suffix(" deg")
+                .fixed_decimals(2),
+        )
+        .on_hover_text("Steer magnitude δ0 at the road wheels; positive steers right.");
+    }
     ui.add(Slider::new(&mut input.start_s, range(ranges::START_S)).text("start t0").suffix(" s").fixed_decimals(2))
         .on_hover_text("When the steer input and the disturbances begin, after the run's start (or reset).");
-    let ramps = matches!(input.kind, InputKind::RampStep | InputKind::RampSquare);
-    ui.add_enabled(
-        ramps,
-        Slider::new(&mut input.ramp_s, range(ranges::RAMP_S)).text("ramp tr").suffix(" s").fixed_decimals(2),
-    )
-    .on_hover_text("Ramp time tr of the ramp step and ramp square.");
-    ui.add_enabled(
-        input.kind == InputKind::RampSquare,
-        Slider::new(&mut input.dwell_s, range(ranges::DWELL_S)).text("dwell td").suffix(" s").fixed_decimals(2),
-    )
-    .on_hover_text("How long the ramp square holds δ0 before ramping back.");
-    ui.add_enabled(
-        input.kind == InputKind::Sine,
-        Slider::new(&mut input.period_s, range(ranges::PERIOD_S)).text("period ts").suffix(" s").fixed_decimals(2),
-    )
-    .on_hover_text("Period ts of the sine steer.");
+    if matches!(input.kind, InputKind::RampStep | InputKind::RampSquare) {
+        ui.add(Slider::new(&mut input.ramp_s, range(ranges::RAMP_S)).text("ramp tr").suffix(" s").fixed_decimals(2))
+            .on_hover_text("Ramp time tr of the ramp step and ramp square.");
+    }
+    if input.kind == InputKind::RampSquare {
+        ui.add(Slider::new(&mut input.dwell_s, range(ranges::DWELL_S)).text("dwell td").suffix(" s").fixed_decimals(2))
+            .on_hover_text("How long the ramp square holds δ0 before ramping back.");
+    }
+    if input.kind == InputKind::Sine {
+        ui.add(
+            Slider::new(&mut input.period_s, range(ranges::PERIOD_S)).text("period ts").suffix(" s").fixed_decimals(2),
+        )
+        .on_hover_text("Period ts of the sine steer.");
+    }
     if input.kind == InputKind::Slalom {
         ui.add(
             Slider::new(&mut input.cone_spacing_m, range(ranges::CONE_SPACING_M))
