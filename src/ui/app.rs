@@ -280,14 +280,17 @@ impl YawlabApp {
     fn sync_sim(&mut self) {
         let s = &self.settings;
         let input = s.input_spec();
-        // Only a vehicle both chosen models accept goes to the core.
-        let vehicle_ok = s
-            .params
-            .validate()
-            .and_then(|()| s.models.kinds().iter().try_for_each(|&k| Model::new(k, &s.params).map(|_| ())));
-        if let Err(e) = vehicle_ok {
-            self.refused = Some(format!("vehicle not sent: {e}"));
-            return;
+        // Only a vehicle both chosen models accept goes to the core (the sliders' ranges make sure of it;
+        // a vehicle file might not).
+        if s.params != self.sent.params || s.models != self.sent.models {
+            let vehicle_ok = s
+                .params
+                .validate()
+                .and_then(|()| s.models.kinds().iter().try_for_each(|&k| Model::new(k, &s.params).map(|_| ())));
+            if let Err(e) = vehicle_ok {
+                self.refused = Some(format!("vehicle not sent: {e}"));
+                return;
+            }
         }
         let mut commands = Vec::new();
         if s.params != self.sent.params {
@@ -310,6 +313,8 @@ impl YawlabApp {
         }
         if self.reset_pending {
             commands.push(Command::Reset);
+            // The cars start again at the origin: look at them.
+            self.view.follow = true;
         }
         if commands.is_empty() {
             return;
