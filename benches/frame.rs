@@ -43,7 +43,9 @@ fn frame_cpu(c: &mut Criterion) {
             black_box(ctx.tessellate(output.shapes, output.pixels_per_point))
         });
     });
+    // The camera the app drew with (following the cars), not the user's.
     let view = *app.view();
+    let view = yawlab::ui::view::ViewState { camera: view.drawn_camera, ..view };
     let params = app.settings().params.clone();
     let cars: Vec<CarInput<'_>> = [ModelKind::Linear, ModelKind::Nonlinear]
         .into_iter()

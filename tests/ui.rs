@@ -343,6 +343,36 @@ fn f12_saves_a_png_of_the_window_and_says_where() {
     assert_eq!((info.width, info.height), (1280, 800));
 }
 
+#[test]
+fn typing_nan_or_a_huge_speed_never_reaches_the_core() {
+    if !gpu_or_skip("typing_nan_or_a_huge_speed_never_reaches_the_core") {
+        return;
+    }
+    let mut h = harness(app_at(Settings::default(), 0.5));
+    h.run();
+    // egui clamps what is typed to the slider's range (it takes "nan" to the top of it); nothing typed
+    // may leave the settings non-finite or out of range.
+    for (text, expected_kmh) in [("nan", None), ("1e9", Some(250.0)), ("-40", Some(5.0)), ("123.4", Some(123.4))] {
+        // Focusing the value box opens its editor with the text selected; typing replaces it.
+        h.get_by_role_and_label(egui::Role::SpinButton, "speed").focus();
+        h.run();
+        h.event(egui::Event::Text(text.to_owned()));
+        h.run();
+        h.key_press(egui::Key::Enter);
+        h.run();
+        let speed_kmh = h.state().settings().params.speed_mps * 3.6;
+        assert!(speed_kmh.is_finite() && (5.0..=250.0).contains(&speed_kmh), "typed {text}: {speed_kmh} km/h");
+        if let Some(expected) = expected_kmh {
+            assert!((speed_kmh - expected).abs() < 1e-6, "typed {text}: {speed_kmh} km/h");
+        }
+        h.state_mut().run_to(1.0);
+        h.run();
+        assert!(h.query_by_label_contains("refused").is_none(), "typed {text}");
+        assert!(h.query_by_label_contains("NaN").is_none(), "typed {text}");
+        h.state_mut().run_to(0.5);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The screenshot command
 

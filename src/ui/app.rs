@@ -82,6 +82,8 @@ impl Default for Screenshots {
 pub struct YawlabApp {
     /// What the controls show.
     settings: Settings,
+    /// The last settings whose numbers were all finite.
+    last_finite: Settings,
     sent: Sent,
     /// Set when the manoeuvre must start over (new input kind, preset, reset button).
     reset_pending: bool,
@@ -118,12 +120,11 @@ impl YawlabApp {
         }
     }
 
-    /// As [`Self::new`] with the given settings (out-of-range values are clamped to the sliders).
+    /// As [`Self::new`] with the given settings.
     ///
     /// # Errors
     /// If the vehicle does not validate or a chosen model cannot be built for it.
     pub fn with_settings(cc: &eframe::CreationContext<'_>, settings: Settings) -> Result<Self, ParamError> {
-        let settings = settings.clamped();
         let run = live_run(&settings)?;
         if let Some(render_state) = &cc.wgpu_render_state {
             TopDownResources::register_with_eframe(render_state);
@@ -148,9 +149,8 @@ impl YawlabApp {
     /// same inputs give the same frames. For `yawlab screenshot` and tests.
     ///
     /// # Errors
-    /// If the vehicle does not validate (after clamping to the sliders' ranges it always does).
+    /// If the vehicle does not validate or a chosen model cannot be built for it.
     pub fn deterministic(settings: Settings) -> Result<Self, ParamError> {
-        let settings = settings.clamped();
         let run = live_run(&settings)?;
         Ok(Self::from_parts(settings, Backend::local(run), Clock::Manual))
     }
@@ -165,6 +165,7 @@ impl YawlabApp {
             paused: settings.paused,
         };
         let mut app = Self {
+            last_finite: settings.clone(),
             settings,
             sent,
             reset_pending: false,
@@ -391,6 +392,13 @@ impl YawlabApp {
             self.view_ui(ui);
         });
 
+        // A slider clamps what is typed into its box to its range, but "nan" would pass: keep the last
+        // settings that were all finite numbers.
+        if self.settings.all_finite() {
+            self.settings.clone_into(&mut self.last_finite);
+        } else {
+            self.settings = self.last_finite.clone();
+        }
         self.sync_sim();
         let running = !self.status.paused && self.runs().iter().any(|(_, d)| d.is_none());
         if self.backend.is_local() && matches!(self.clock, Clock::Wall { .. }) && running {

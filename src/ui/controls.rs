@@ -7,7 +7,7 @@
 //!
 //! These functions only edit [`Settings`]; the app decides which commands the edits become.
 
-use egui::{Slider, Ui};
+use egui::{Slider, SliderClamping, Ui};
 
 use crate::model::{kmh_to_mps, mps_to_kmh, preset, preset_names};
 use crate::sim::live::ModelChoice;
@@ -35,6 +35,12 @@ const SLIDER_WIDTH: f32 = 120.0;
 
 fn range((lo, hi): (f64, f64)) -> std::ops::RangeInclusive<f64> {
     lo..=hi
+}
+
+/// A slider over `value` in `range` that clamps and rounds only what the user enters: a value from a
+/// preset or file is shown and kept exactly, even outside the range.
+fn slider(value: &mut f64, range: std::ops::RangeInclusive<f64>) -> Slider<'_> {
+    Slider::new(value, range).clamping(SliderClamping::Edits)
 }
 
 /// Vehicle presets and the vehicle's sliders.
@@ -85,15 +91,16 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
         })
         .text("speed")
         .suffix(" km/h")
-        .fixed_decimals(1),
+        .fixed_decimals(1)
+        .clamping(SliderClamping::Edits),
     )
     .on_hover_text("Forward speed u, held constant (the 2-DOF model has no longitudinal dynamics).");
     stiffness_ui(ui, &mut p.front_cornering_stiffness_n_per_rad, "front Cα", "front");
     stiffness_ui(ui, &mut p.rear_cornering_stiffness_n_per_rad, "rear Cα", "rear");
-    ui.add(Slider::new(&mut p.mass_kg, range(ranges::MASS_KG)).text("mass").suffix(" kg").fixed_decimals(0))
+    ui.add(slider(&mut p.mass_kg, range(ranges::MASS_KG)).text("mass").suffix(" kg").fixed_decimals(0))
         .on_hover_text("Gross vehicle mass m.");
     ui.add(
-        Slider::new(&mut p.yaw_inertia_kg_m2, range(ranges::YAW_INERTIA_KG_M2))
+        slider(&mut p.yaw_inertia_kg_m2, range(ranges::YAW_INERTIA_KG_M2))
             .text("yaw inertia")
             .suffix(" kg·m²")
             .fixed_decimals(0),
@@ -109,17 +116,16 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
         })
         .text("front weight")
         .suffix(" %")
-        .fixed_decimals(1),
+        .fixed_decimals(1)
+        .clamping(SliderClamping::Edits),
     )
     .on_hover_text(
         "Fraction f of the weight on the front axle. The centre of gravity is a = (1 − f)·L behind the front axle.",
     );
+    ui.add(slider(&mut p.wheelbase_m, range(ranges::WHEELBASE_M)).text("wheelbase").suffix(" m").fixed_decimals(3))
+        .on_hover_text("Wheelbase L, front axle to rear axle.");
     ui.add(
-        Slider::new(&mut p.wheelbase_m, range(ranges::WHEELBASE_M)).text("wheelbase").suffix(" m").fixed_decimals(3),
-    )
-    .on_hover_text("Wheelbase L, front axle to rear axle.");
-    ui.add(
-        Slider::new(&mut p.aero_point_from_front_m, range(ranges::AERO_POINT_FROM_FRONT_M))
+        slider(&mut p.aero_point_from_front_m, range(ranges::AERO_POINT_FROM_FRONT_M))
             .text("aero point")
             .suffix(" m")
             .fixed_decimals(2),
@@ -146,7 +152,8 @@ fn stiffness_ui(ui: &mut Ui, stiffness_n_per_rad: &mut f64, label: &str, axle: &
         })
         .text(label)
         .suffix(" N/deg")
-        .fixed_decimals(1),
+        .fixed_decimals(1)
+        .clamping(SliderClamping::Edits),
     )
     .on_hover_text(format!(
         "Cornering stiffness of ONE {axle} tire, as a positive magnitude in N per degree of slip. In SAE signs it is \
@@ -181,32 +188,30 @@ pub fn input_ui(ui: &mut Ui, input: &mut InputSettings, speed_mps: f64) -> bool 
     // Only the sliders the chosen input uses are shown.
     if input.kind != InputKind::None {
         ui.add(
-            Slider::new(&mut input.magnitude_deg, range(ranges::STEER_DEG))
+            slider(&mut input.magnitude_deg, range(ranges::STEER_DEG))
                 .text("steer δ0")
                 .suffix(" deg")
                 .fixed_decimals(2),
         )
         .on_hover_text("Steer magnitude δ0 at the road wheels; positive steers right.");
     }
-    ui.add(Slider::new(&mut input.start_s, range(ranges::START_S)).text("start t0").suffix(" s").fixed_decimals(2))
+    ui.add(slider(&mut input.start_s, range(ranges::START_S)).text("start t0").suffix(" s").fixed_decimals(2))
         .on_hover_text("When the steer input and the disturbances begin, after the run's start (or reset).");
     if matches!(input.kind, InputKind::RampStep | InputKind::RampSquare) {
-        ui.add(Slider::new(&mut input.ramp_s, range(ranges::RAMP_S)).text("ramp tr").suffix(" s").fixed_decimals(2))
+        ui.add(slider(&mut input.ramp_s, range(ranges::RAMP_S)).text("ramp tr").suffix(" s").fixed_decimals(2))
             .on_hover_text("Ramp time tr of the ramp step and ramp square.");
     }
     if input.kind == InputKind::RampSquare {
-        ui.add(Slider::new(&mut input.dwell_s, range(ranges::DWELL_S)).text("dwell td").suffix(" s").fixed_decimals(2))
+        ui.add(slider(&mut input.dwell_s, range(ranges::DWELL_S)).text("dwell td").suffix(" s").fixed_decimals(2))
             .on_hover_text("How long the ramp square holds δ0 before ramping back.");
     }
     if input.kind == InputKind::Sine {
-        ui.add(
-            Slider::new(&mut input.period_s, range(ranges::PERIOD_S)).text("period ts").suffix(" s").fixed_decimals(2),
-        )
-        .on_hover_text("Period ts of the sine steer.");
+        ui.add(slider(&mut input.period_s, range(ranges::PERIOD_S)).text("period ts").suffix(" s").fixed_decimals(2))
+            .on_hover_text("Period ts of the sine steer.");
     }
     if input.kind == InputKind::Slalom {
         ui.add(
-            Slider::new(&mut input.cone_spacing_m, range(ranges::CONE_SPACING_M))
+            slider(&mut input.cone_spacing_m, range(ranges::CONE_SPACING_M))
                 .text("cone spacing")
                 .suffix(" m")
                 .fixed_decimals(1),
@@ -216,16 +221,14 @@ pub fn input_ui(ui: &mut Ui, input: &mut InputSettings, speed_mps: f64) -> bool 
         ui.weak(format!("steer frequency f = V / (2 · spacing) = {}", format::finite(f, 3, "Hz")));
     }
     ui.add(
-        Slider::new(&mut input.aero_force_n, range(ranges::AERO_FORCE_N))
+        slider(&mut input.aero_force_n, range(ranges::AERO_FORCE_N))
             .text("aero side force")
             .suffix(" N")
             .fixed_decimals(0),
     )
     .on_hover_text("Aerodynamic side force Fya, a step at t0, acting at the aero point; positive pushes right.");
-    ui.add(
-        Slider::new(&mut input.slope_deg, range(ranges::SLOPE_DEG)).text("side slope").suffix(" deg").fixed_decimals(2),
-    )
-    .on_hover_text("Road side slope θ, a step at t0; positive falls away to the right.");
+    ui.add(slider(&mut input.slope_deg, range(ranges::SLOPE_DEG)).text("side slope").suffix(" deg").fixed_decimals(2))
+        .on_hover_text("Road side slope θ, a step at t0; positive falls away to the right.");
     slalom
 }
 

@@ -4,9 +4,10 @@
 //! [`crate::sim::slalom_steer`].
 //!
 //! Also the slider ranges ([`ranges`]): every value inside them passes [`VehicleParams::validate`] and
-//! builds both models, so a slider can never hand the core an invalid vehicle.
+//! builds both models, so a slider can never hand the core an invalid vehicle. (A vehicle file may hold
+//! values outside them; they are kept as they are until a slider is moved.)
 
-use crate::model::{VehicleParams, kmh_to_mps};
+use crate::model::VehicleParams;
 use crate::sim::live::ModelChoice;
 use crate::sim::{InputComponent, InputSpec, SteerProfile, SteerShape, slalom_steer};
 
@@ -171,37 +172,34 @@ impl Settings {
         self.input.spec(self.params.speed_mps)
     }
 
-    /// The slider ranges applied to the vehicle: each field clamped into its range, so the result
-    /// validates (the ranges are chosen so that it always does).
+    /// True when every number is finite. A value typed into a slider's box is clamped to the slider's
+    /// range but could still be "nan"; the app keeps the last finite settings instead.
     #[must_use]
-    pub fn clamped(mut self) -> Self {
-        let p = &mut self.params;
-        let clamp = |v: &mut f64, (lo, hi): (f64, f64)| *v = if v.is_finite() { v.clamp(lo, hi) } else { lo };
-        let mut speed_kmh = crate::model::mps_to_kmh(p.speed_mps);
-        clamp(&mut speed_kmh, ranges::SPEED_KMH);
-        p.speed_mps = kmh_to_mps(speed_kmh);
-        clamp(&mut p.mass_kg, ranges::MASS_KG);
-        clamp(&mut p.yaw_inertia_kg_m2, ranges::YAW_INERTIA_KG_M2);
-        clamp(&mut p.front_weight_fraction, ranges::FRONT_WEIGHT_FRACTION);
-        clamp(&mut p.wheelbase_m, ranges::WHEELBASE_M);
-        clamp(&mut p.aero_point_from_front_m, ranges::AERO_POINT_FROM_FRONT_M);
-        let per_deg = 180.0 / std::f64::consts::PI;
-        for c in [&mut p.front_cornering_stiffness_n_per_rad, &mut p.rear_cornering_stiffness_n_per_rad] {
-            let mut magnitude_n_per_deg = -*c / per_deg;
-            clamp(&mut magnitude_n_per_deg, ranges::CORNERING_STIFFNESS_N_PER_DEG);
-            *c = -magnitude_n_per_deg * per_deg;
-        }
-        let i = &mut self.input;
-        clamp(&mut i.magnitude_deg, ranges::STEER_DEG);
-        clamp(&mut i.start_s, ranges::START_S);
-        clamp(&mut i.ramp_s, ranges::RAMP_S);
-        clamp(&mut i.dwell_s, ranges::DWELL_S);
-        clamp(&mut i.period_s, ranges::PERIOD_S);
-        clamp(&mut i.cone_spacing_m, ranges::CONE_SPACING_M);
-        clamp(&mut i.aero_force_n, ranges::AERO_FORCE_N);
-        clamp(&mut i.slope_deg, ranges::SLOPE_DEG);
-        clamp(&mut self.time_scale, crate::sim::live::TIME_SCALE_RANGE);
-        self
+    pub fn all_finite(&self) -> bool {
+        let p = &self.params;
+        let i = &self.input;
+        [
+            p.speed_mps,
+            p.mass_kg,
+            p.yaw_inertia_kg_m2,
+            p.front_weight_fraction,
+            p.wheelbase_m,
+            p.aero_point_from_front_m,
+            p.front_cornering_stiffness_n_per_rad,
+            p.rear_cornering_stiffness_n_per_rad,
+            p.track_width_m,
+            i.magnitude_deg,
+            i.start_s,
+            i.ramp_s,
+            i.dwell_s,
+            i.period_s,
+            i.cone_spacing_m,
+            i.aero_force_n,
+            i.slope_deg,
+            self.time_scale,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
     }
 }
 
@@ -245,7 +243,7 @@ pub mod ranges {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Model, ModelKind};
+    use crate::model::{Model, ModelKind, kmh_to_mps};
 
     /// The corners of the slider ranges all make a vehicle both models accept.
     #[test]
@@ -281,18 +279,14 @@ mod tests {
     }
 
     #[test]
-    fn clamping_brings_anything_back_into_range() {
+    fn non_finite_settings_are_caught() {
         let mut s = Settings::default();
+        assert!(s.all_finite());
         s.params.mass_kg = f64::NAN;
-        s.params.speed_mps = 1e9;
-        s.params.front_cornering_stiffness_n_per_rad = 5.0;
-        s.input.period_s = -1.0;
-        let s = s.clamped();
-        s.params.validate().unwrap();
-        assert_eq!(s.params.mass_kg, ranges::MASS_KG.0);
-        assert!((crate::model::mps_to_kmh(s.params.speed_mps) - 250.0).abs() < 1e-9);
-        assert!(s.params.front_cornering_stiffness_n_per_rad < 0.0);
-        assert_eq!(s.input.period_s, ranges::PERIOD_S.0);
+        assert!(!s.all_finite());
+        let mut s = Settings::default();
+        s.input.period_s = f64::INFINITY;
+        assert!(!s.all_finite());
     }
 
     #[test]
