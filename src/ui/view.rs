@@ -114,6 +114,12 @@ pub struct CarInput<'a> {
     pub stopped: bool,
 }
 
+/// Axle speeds beyond this multiple of the forward speed are drawn at it (the direction stays exact).
+const MAX_DRAWN_SPEED_RATIO: f64 = 2.0;
+
+/// Axle forces beyond this many g of the axle's static load are drawn at it.
+const MAX_DRAWN_FORCE_G: f64 = 1.5;
+
 /// The car drawing of one sample: pose and steer, and at each axle the velocity over the ground, the
 /// slip angle between it and the wheel, and the lateral force from the sample.
 ///
@@ -122,11 +128,20 @@ pub struct CarInput<'a> {
 /// atan2(v − b·r, u) at the rear), wrapped to ±180°, so the velocity arrow points where the axle really
 /// moves. That is the non-linear model's αf and αr; the linear model's are its small-angle form, equal to
 /// it within 1 % below 10°.
+///
+/// Arrow lengths are capped at [`MAX_DRAWN_SPEED_RATIO`] times the forward speed and at
+/// [`MAX_DRAWN_FORCE_G`] g of the axle's load, so a linear car spinning far outside its range (slip angles
+/// of radians, forces of hundreds of kN) still shows where it is going without covering the view.
 #[must_use]
 pub fn car_drawing(params: &VehicleParams, s: &Sample, colour: [f32; 4]) -> CarDrawing {
     let (a, b, u) = (params.a_m(), params.b_m(), params.speed_mps);
     let wrap = |angle: f64| (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
     let (front_lateral, rear_lateral) = (s.v_mps + a * s.r_radps, s.v_mps - b * s.r_radps);
+    let max_speed = MAX_DRAWN_SPEED_RATIO * u;
+    let weight_n = params.mass_kg * crate::model::GRAVITY_MPS2;
+    let (front_load_n, rear_load_n) =
+        (weight_n * params.front_weight_fraction, weight_n * (1.0 - params.front_weight_fraction));
+    let cap = |force_n: f64, load_n: f64| force_n.clamp(-MAX_DRAWN_FORCE_G * load_n, MAX_DRAWN_FORCE_G * load_n);
     CarDrawing {
         x_m: s.x_m,
         y_m: s.y_m,
@@ -138,13 +153,13 @@ pub fn car_drawing(params: &VehicleParams, s: &Sample, colour: [f32; 4]) -> CarD
         colour,
         front: AxleArrows {
             slip_angle_rad: wrap(front_lateral.atan2(u) - s.steer_rad),
-            speed_mps: u.hypot(front_lateral),
-            lateral_force_n: s.fy_front_axle_n,
+            speed_mps: u.hypot(front_lateral).min(max_speed),
+            lateral_force_n: cap(s.fy_front_axle_n, front_load_n),
         },
         rear: AxleArrows {
             slip_angle_rad: wrap(rear_lateral.atan2(u)),
-            speed_mps: u.hypot(rear_lateral),
-            lateral_force_n: s.fy_rear_axle_n,
+            speed_mps: u.hypot(rear_lateral).min(max_speed),
+            lateral_force_n: cap(s.fy_rear_axle_n, rear_load_n),
         },
     }
 }
