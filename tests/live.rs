@@ -143,3 +143,26 @@ fn dropping_the_handle_stops_the_thread() {
     assert!(thread.recv_timeout(Duration::from_secs(5)).is_some());
     drop(thread); // joins; the test would hang here if the loop did not end
 }
+
+#[test]
+fn the_run_clock_is_its_own_and_stops_when_every_car_has_diverged() {
+    // Oversteer sedan far above its critical speed: the linear car diverges in a few seconds, the
+    // non-linear one runs on; the run's time goes on with it, then stops once both have diverged.
+    let params = yawlab::model::preset("oversteer-sedan").unwrap().with_speed_mps(kmh_to_mps(240.0));
+    let input = InputSpec::steer(SteerProfile::thesis(SteerShape::Step));
+    let mut run = LiveRun::new(params.clone(), input.clone(), ModelChoice::Both).unwrap();
+    while run.status().linear_divergence.is_none() && run.status().t_s < 60.0 {
+        run.advance(0.1);
+    }
+    let diverged_at = run.status().linear_divergence.expect("the linear car diverges").t_s;
+    run.advance(0.1);
+    assert!(run.status().t_s > diverged_at, "the run's clock goes on after one car stops");
+    // Linear alone: once it has diverged, nothing more happens.
+    let mut lone = LiveRun::new(params, input, ModelChoice::Linear).unwrap();
+    while lone.status().linear_divergence.is_none() {
+        lone.advance(0.1);
+    }
+    let t = lone.status().t_s;
+    assert_eq!(lone.advance(0.1), 0);
+    assert_eq!(lone.status().t_s, t);
+}

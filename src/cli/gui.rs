@@ -251,9 +251,7 @@ pub fn screenshot(args: &ScreenshotArgs) -> anyhow::Result<()> {
     app.run_to(args.at_s);
     let (width, height) = args.size;
     let image = yawlab::ui::offscreen::render_app(&mut app, width, height, args.pixels_per_point)?;
-    // The error names the file and the OS reason already (and carries that reason as its source too,
-    // which anyhow would print twice).
-    image.write_png(&args.out).map_err(|e| anyhow::anyhow!("{e}"))?;
+    image.write_png(&args.out)?;
     println!("wrote {} ({width}x{height} px, t = {:.3} s)", args.out.display(), app.time_s());
     Ok(())
 }

@@ -82,12 +82,13 @@ pub enum RenderError {
     #[error("could not encode PNG: {0}")]
     Png(#[from] png::EncodingError),
 
-    /// Writing a file failed.
-    #[error("could not write {path}: {source}")]
+    /// Writing a file failed. The OS reason is part of the message (not a `source`), so a chain of
+    /// errors prints it once.
+    #[error("could not write {path}: {reason}")]
     Io {
         /// The file.
         path: std::path::PathBuf,
         /// The OS error.
-        source: std::io::Error,
+        reason: std::io::Error,
     },
 }

@@ -61,7 +61,7 @@ impl RgbaImage {
     /// # Errors
     /// [`RenderError::Io`] if the file cannot be created, [`RenderError::Png`] if encoding fails.
     pub fn write_png(&self, path: &Path) -> Result<(), RenderError> {
-        let io_error = |source| RenderError::Io { path: path.to_path_buf(), source };
+        let io_error = |reason| RenderError::Io { path: path.to_path_buf(), reason };
         let file = std::fs::File::create(path).map_err(io_error)?;
         let mut buffered = std::io::BufWriter::new(file);
         self.write_png_to(&mut buffered)?;

@@ -33,6 +33,8 @@ use super::solid::{SolidBatch, SolidPipeline, SolidUniforms, SolidVertex};
 
 /// How far the body reaches beyond each axle, in metres.
 pub const BODY_OVERHANG_M: f64 = 0.85;
+/// Slip angle up to which the slip wedge is drawn at full size, rad (10°).
+const WEDGE_FULL_SIZE_SLIP_RAD: f64 = 10.0 * std::f64::consts::PI / 180.0;
 /// Width of a drawn tyre, in metres.
 pub const TIRE_WIDTH_M: f64 = 0.22;
 /// Diameter (drawn length) of a tyre, in metres.
@@ -563,9 +565,12 @@ fn axle_arrows(mesh: &mut Mesh<'_>, view: &View, car: &CarDrawing, scales: &Arro
         // heading line reaches a little beyond the arrow's tip, so both directions stay visible.
         if velocity_len_m > mesh.metres_per_px {
             if arrows.slip_angle_rad.abs() > 1e-4 {
+                // Beyond 10° of slip the wedge shrinks (its area held at that of a 10° one, down to
+                // 0.3 of the arrow), so a sliding car's wedge marks the angle without covering the view.
+                let shrink = (WEDGE_FULL_SIZE_SLIP_RAD / arrows.slip_angle_rad.abs()).sqrt().clamp(0.375, 1.0) as f32;
                 mesh.wedge(
                     centre,
-                    0.8 * velocity_len_m,
+                    0.8 * shrink * velocity_len_m,
                     wheel_heading_rad,
                     arrows.slip_angle_rad,
                     rgba8(palette::SLIP_WEDGE),

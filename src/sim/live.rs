@@ -66,7 +66,7 @@ pub enum Command {
 /// The state of the live run, as of the end of a batch.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LiveStatus {
-    /// Simulated time, s.
+    /// Simulated time of the run, s (it goes on when a car has diverged and stopped).
     pub t_s: f64,
     /// Steps since the last reset.
     pub steps: u64,
@@ -138,6 +138,10 @@ pub struct LiveRun {
     paused: bool,
     /// Simulated time owed to the wall clock but not yet stepped, s.
     budget_s: f64,
+    /// The run's own clock: every car steps together, but a diverged car stops, so no car's time is
+    /// the run's.
+    t_s: f64,
+    steps: u64,
     generation: u64,
     skipped_s: f64,
     pending: Batch,
@@ -155,6 +159,8 @@ impl LiveRun {
             time_scale: 1.0,
             paused: false,
             budget_s: 0.0,
+            t_s: 0.0,
+            steps: 0,
             generation: 0,
             skipped_s: 0.0,
             pending: Batch::default(),
@@ -220,6 +226,8 @@ impl LiveRun {
 
     fn restart(&mut self) {
         self.generation += 1;
+        self.t_s = 0.0;
+        self.steps = 0;
         self.budget_s = 0.0;
         self.skipped_s = 0.0;
         self.pending = Batch { generation: self.generation, ..Batch::default() };
@@ -243,6 +251,9 @@ impl LiveRun {
         for (_, sim) in &mut self.sims {
             sim.step(LIVE_DT_S);
         }
+        // The same sum as each Simulation's, so the run's time equals its cars' while they run.
+        self.t_s += LIVE_DT_S;
+        self.steps += 1;
         self.record();
     }
 
@@ -250,6 +261,11 @@ impl LiveRun {
     /// Returns the number of steps taken.
     pub fn advance(&mut self, wall_elapsed_s: f64) -> u64 {
         if self.paused || !(wall_elapsed_s.is_finite() && wall_elapsed_s > 0.0) {
+            return 0;
+        }
+        // Every car has diverged and stopped: the run is over until a reset, its clock stops too.
+        if self.sims.iter().all(|(_, sim)| sim.divergence().is_some()) {
+            self.budget_s = 0.0;
             return 0;
         }
         self.budget_s += wall_elapsed_s * self.time_scale;
@@ -279,10 +295,9 @@ impl LiveRun {
     #[must_use]
     pub fn status(&self) -> LiveStatus {
         let divergence = |kind| self.sims.iter().find(|(k, _)| *k == kind).and_then(|(_, s)| s.divergence());
-        let lead = self.sims.first().map(|(_, s)| s);
         LiveStatus {
-            t_s: lead.map_or(0.0, Simulation::t_s),
-            steps: lead.map_or(0, Simulation::steps),
+            t_s: self.t_s,
+            steps: self.steps,
             paused: self.paused,
             time_scale: self.time_scale,
             linear_divergence: divergence(ModelKind::Linear),

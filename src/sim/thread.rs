@@ -76,6 +76,7 @@ impl Drop for SimThread {
 fn sim_loop(mut run: LiveRun, commands: &Receiver<Command>, events: &SyncSender<Event>, waker: &dyn Fn()) {
     let mut last = Instant::now();
     let mut undelivered: Option<Batch> = None;
+    let mut last_sent: Option<(u64, super::live::LiveStatus)> = None;
     loop {
         // Wait for the next tick, or less if a command arrives; a paused run just waits for commands.
         let first = if run.status().paused {
@@ -114,8 +115,19 @@ fn sim_loop(mut run: LiveRun, commands: &Receiver<Command>, events: &SyncSender<
             older.merge(batch);
             batch = older;
         }
+        // Nothing new (every car diverged, or nothing changed): send nothing, wake nobody.
+        let unchanged = batch.linear.is_empty()
+            && batch.nonlinear.is_empty()
+            && last_sent.as_ref().is_some_and(|(g, s)| *g == batch.generation && *s == batch.status);
+        if unchanged {
+            continue;
+        }
+        let sent = (batch.generation, batch.status);
         match events.try_send(Event::Batch(batch)) {
-            Ok(()) => waker(),
+            Ok(()) => {
+                last_sent = Some(sent);
+                waker();
+            }
             Err(TrySendError::Full(Event::Batch(mut b))) => {
                 b.truncate_front(MAX_UNDELIVERED_SAMPLES);
                 undelivered = Some(b);
