@@ -403,3 +403,22 @@ fn side_slope_and_gravity_follow_the_listing() {
     assert!((e.v_dot_mps2 - GRAVITY_MPS2 * theta.sin()).abs() < 1e-12);
     assert!((p.front_tire_load_n(theta) - 1775.0 * 9.81 * 0.52 / 2.0 * theta.cos()).abs() < 1e-9);
 }
+
+#[test]
+fn axle_kinematics_is_the_rigid_body_velocity_at_each_axle() {
+    // Closed form: the body velocity at a point x ahead of the CG is (u, v + x r); against the wheel's
+    // heading it makes atan2(v + x r, u) − δ. At small angles that is the linear model's αf and αr.
+    let p = sedan_at(100.0);
+    let model = LinearModel::new(&p).unwrap();
+    let s = yawlab::sim::sample_at(
+        &model,
+        &InputSpec::steer(SteerProfile::thesis(SteerShape::Step)),
+        0.0,
+        &[0.05, 0.02, 0.0, 0.0, 0.0],
+    );
+    let k = yawlab::sim::AxleKinematics::of(&s, p.a_m(), p.b_m(), p.speed_mps);
+    let u = p.speed_mps;
+    assert!((k.front_speed_mps - (u * u + (0.05 + p.a_m() * 0.02f64).powi(2)).sqrt()).abs() < 1e-12);
+    assert!((k.front_slip_rad - ((0.05 + p.a_m() * 0.02) / u).atan() + 1f64.to_radians()).abs() < 1e-15);
+    assert!((k.front_slip_rad - s.alpha_f_rad).abs() < 1e-6 && (k.rear_slip_rad - s.alpha_r_rad).abs() < 1e-6);
+}

@@ -15,8 +15,9 @@ pub mod thread;
 pub use input::{HistoryError, InputComponent, InputSpec, SteerHistory, SteerProfile, SteerShape};
 pub use integrate::{Flow, Rk23Request, Rk23Stats, Tolerances};
 pub use simulation::{
-    DIVERGED_LATERAL_SPEED_RATIO, DIVERGED_YAW_RATE_RADPS, Divergence, DivergenceReason, Method, RunOptions, STATE_LEN,
-    Sample, Simulation, Trajectory, derivatives, divergence_of, output_times, run, run_with, sample_at,
+    AxleKinematics, DIVERGED_LATERAL_SPEED_RATIO, DIVERGED_YAW_RATE_RADPS, Divergence, DivergenceReason, Method,
+    RunOptions, STATE_LEN, Sample, Simulation, Trajectory, derivatives, divergence_of, output_times, run, run_with,
+    sample_at,
 };
 pub use slalom::{slalom_cones, slalom_frequency_hz, slalom_steer};
 pub use summary::{ManoeuvreSummary, Peak, summarize};

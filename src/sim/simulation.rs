@@ -126,6 +126,40 @@ pub fn sample_at<M: LateralModel>(model: &M, input: &InputSpec, t_s: f64, y: &[f
     }
 }
 
+/// How each axle moves over the ground at one instant: the body velocity at the axle, (u, v + a r) at
+/// the front and (u, v − b r) at the rear, and its exact angle from the wheel's heading, atan2(v + a r, u)
+/// − δ and atan2(v − b r, u), wrapped to ±180°. That angle is the non-linear model's slip angle; the linear
+/// model's αf, αr are its small-angle form. The top-down view draws these.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AxleKinematics {
+    /// Speed of the front axle's centre over the ground, m/s.
+    pub front_speed_mps: f64,
+    /// Angle of the front axle's velocity from the front wheels' heading, rad.
+    pub front_slip_rad: f64,
+    /// Speed of the rear axle's centre over the ground, m/s.
+    pub rear_speed_mps: f64,
+    /// Angle of the rear axle's velocity from the rear wheels' heading, rad.
+    pub rear_slip_rad: f64,
+}
+
+impl AxleKinematics {
+    /// The axles' motion for a sample of a car with axles `a_m` ahead of and `b_m` behind the CG, at
+    /// forward speed `speed_mps`.
+    #[must_use]
+    pub fn of(sample: &Sample, a_m: f64, b_m: f64, speed_mps: f64) -> Self {
+        use std::f64::consts::{PI, TAU};
+        let wrap = |angle: f64| (angle + PI).rem_euclid(TAU) - PI;
+        let u = speed_mps;
+        let (front, rear) = (sample.v_mps + a_m * sample.r_radps, sample.v_mps - b_m * sample.r_radps);
+        Self {
+            front_speed_mps: u.hypot(front),
+            front_slip_rad: wrap(front.atan2(u) - sample.steer_rad),
+            rear_speed_mps: u.hypot(rear),
+            rear_slip_rad: wrap(rear.atan2(u)),
+        }
+    }
+}
+
 /// Checks a state against the divergence criteria.
 #[must_use]
 pub fn divergence_of(y: &[f64; STATE_LEN], speed_mps: f64) -> Option<DivergenceReason> {

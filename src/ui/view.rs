@@ -13,7 +13,7 @@ use crate::render::top_down::{
     ArrowScales, AxleArrows, Camera, CarDrawing, LINEAR_MODEL_COLOUR, NONLINEAR_MODEL_COLOUR, TopDownScene, Trail,
     top_down_callback,
 };
-use crate::sim::Sample;
+use crate::sim::{AxleKinematics, Sample};
 
 use super::history::History;
 
@@ -121,13 +121,8 @@ const MAX_DRAWN_SPEED_RATIO: f64 = 2.0;
 const MAX_DRAWN_FORCE_G: f64 = 1.5;
 
 /// The car drawing of one sample: pose and steer, and at each axle the velocity over the ground, the
-/// slip angle between it and the wheel, and the lateral force from the sample.
-///
-/// The axle velocity is the body velocity at the axle, (u, v + a·r) at the front and (u, v − b·r) at the
-/// rear; the slip angle drawn is its exact angle from the wheel, atan2(v + a·r, u) − δ (and
-/// atan2(v − b·r, u) at the rear), wrapped to ±180°, so the velocity arrow points where the axle really
-/// moves. That is the non-linear model's αf and αr; the linear model's are its small-angle form, equal to
-/// it within 1 % below 10°.
+/// slip angle between it and the wheel ([`AxleKinematics`], from the core), and the lateral force from the
+/// sample.
 ///
 /// Arrow lengths are capped at [`MAX_DRAWN_SPEED_RATIO`] times the forward speed and at
 /// [`MAX_DRAWN_FORCE_G`] g of the axle's load, so a linear car spinning far outside its range (slip angles
@@ -135,8 +130,7 @@ const MAX_DRAWN_FORCE_G: f64 = 1.5;
 #[must_use]
 pub fn car_drawing(params: &VehicleParams, s: &Sample, colour: [f32; 4]) -> CarDrawing {
     let (a, b, u) = (params.a_m(), params.b_m(), params.speed_mps);
-    let wrap = |angle: f64| (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
-    let (front_lateral, rear_lateral) = (s.v_mps + a * s.r_radps, s.v_mps - b * s.r_radps);
+    let axles = AxleKinematics::of(s, a, b, u);
     let max_speed = MAX_DRAWN_SPEED_RATIO * u;
     let weight_n = params.mass_kg * crate::model::GRAVITY_MPS2;
     let (front_load_n, rear_load_n) =
@@ -152,13 +146,13 @@ pub fn car_drawing(params: &VehicleParams, s: &Sample, colour: [f32; 4]) -> CarD
         track_m: params.track_width_m,
         colour,
         front: AxleArrows {
-            slip_angle_rad: wrap(front_lateral.atan2(u) - s.steer_rad),
-            speed_mps: u.hypot(front_lateral).min(max_speed),
+            slip_angle_rad: axles.front_slip_rad,
+            speed_mps: axles.front_speed_mps.min(max_speed),
             lateral_force_n: cap(s.fy_front_axle_n, front_load_n),
         },
         rear: AxleArrows {
-            slip_angle_rad: wrap(rear_lateral.atan2(u)),
-            speed_mps: u.hypot(rear_lateral).min(max_speed),
+            slip_angle_rad: axles.rear_slip_rad,
+            speed_mps: axles.rear_speed_mps.min(max_speed),
             lateral_force_n: cap(s.fy_rear_axle_n, rear_load_n),
         },
     }
