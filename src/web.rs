@@ -1,0 +1,170 @@
+//! Browser entry point (wasm32 only; `lib.rs` declares it `#[cfg(target_arch = "wasm32")] mod web;`).
+//!
+//! `index.html` loads the wasm-bindgen output and does
+//! `await new WebHandle().start("yawlab_canvas", backend)`, where `backend` is `null`/`"auto"`
+//! (WebGPU where the browser offers an adapter, else WebGL2), `"webgpu"` or `"webgl"`.
+//!
+//! Besides starting eframe, it publishes what the page's tests read, as attributes of the canvas:
+//! - `data-wgpu-backend`, `data-wgpu-adapter`: what wgpu really got (from the adapter's `get_info()`),
+//! - `data-first-frame-ms`: `performance.now()` just after the first frame was painted.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+/// The id of the `<canvas>` in `index.html`.
+pub const CANVAS_ID: &str = "yawlab_canvas";
+
+/// What JavaScript holds on to while the app runs.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Installs the console logger and eframe's panic handler.
+    #[wasm_bindgen(constructor)]
+    #[expect(clippy::new_without_default)]
+    pub fn new() -> Self {
+        // A second WebHandle would find the logger set already; that is fine.
+        let _ = eframe::WebLogger::init(log::LevelFilter::Info);
+        Self { runner: eframe::WebRunner::new() }
+    }
+
+    /// Starts the app on the canvas `canvas_id` (default `yawlab_canvas`).
+    /// `backend`: `None`/`"auto"`, `"webgpu"` or `"webgl"`.
+    pub async fn start(&self, canvas_id: Option<String>, backend: Option<String>) -> Result<(), JsValue> {
+        let canvas_id = canvas_id.unwrap_or_else(|| CANVAS_ID.to_owned());
+        let canvas = find_canvas(&canvas_id)?;
+
+        let mut web_options = eframe::WebOptions::default();
+        let backends = match backend.as_deref() {
+            None | Some("" | "auto") => None,
+            Some("webgpu") => Some(wgpu::Backends::BROWSER_WEBGPU),
+            Some("webgl" | "gl") => Some(wgpu::Backends::GL),
+            Some(other) => return Err(JsValue::from_str(&format!("unknown backend {other:?}: use auto, webgpu or webgl"))),
+        };
+        if let (Some(backends), eframe::egui_wgpu::WgpuSetup::CreateNew(create_new)) =
+            (backends, &mut web_options.wgpu_options.wgpu_setup)
+        {
+            create_new.instance_descriptor.backends = backends;
+        }
+
+        let marked_canvas = canvas.clone();
+        let id_for_marker = canvas_id.clone();
+        self.runner
+            .start(
+                canvas,
+                web_options,
+                Box::new(move |cc| {
+                    publish_adapter(&marked_canvas, cc);
+                    mark_first_frame(cc, id_for_marker);
+                    // ==== THE REAL APP: swap these two lines once `crate::ui::YawlabApp` exists. ====
+                    // Ok(Box::new(crate::ui::YawlabApp::new(cc)))
+                    Ok(Box::new(PlaceholderApp::new(cc)))
+                }),
+            )
+            .await
+    }
+
+    /// Stops the app and removes its event handlers.
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+
+    /// Has the app panicked? (eframe's panic handler has logged it to the console then.)
+    pub fn has_panicked(&self) -> bool {
+        self.runner.has_panicked()
+    }
+
+    /// The panic message, if the app panicked.
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.message())
+    }
+}
+
+fn find_canvas(id: &str) -> Result<web_sys::HtmlCanvasElement, JsValue> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| JsValue::from_str("no window.document"))?;
+    document
+        .get_element_by_id(id)
+        .ok_or_else(|| JsValue::from_str(&format!("no element with id {id:?}")))?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .map_err(|_| JsValue::from_str(&format!("element {id:?} is not a <canvas>")))
+}
+
+/// Logs the adapter eframe's wgpu painter got and writes it onto the canvas for tests.
+fn publish_adapter(canvas: &web_sys::HtmlCanvasElement, cc: &eframe::CreationContext<'_>) {
+    let (backend, adapter) = match cc.wgpu_render_state.as_ref() {
+        Some(rs) => {
+            let info = rs.adapter.get_info();
+            (format!("{:?}", info.backend), format!("{} | {:?} | {} {}", info.name, info.device_type, info.driver, info.driver_info))
+        }
+        None => ("none".to_owned(), String::new()),
+    };
+    log::info!("wgpu backend: {backend}; adapter: {adapter}");
+    let _ = canvas.set_attribute("data-wgpu-backend", &backend);
+    let _ = canvas.set_attribute("data-wgpu-adapter", &adapter);
+}
+
+/// Stamps `data-first-frame-ms` once, in a task queued at the end of the first egui pass, i.e.
+/// after eframe has painted and submitted that frame in the same animation-frame callback.
+fn mark_first_frame(cc: &eframe::CreationContext<'_>, canvas_id: String) {
+    let done = Arc::new(AtomicBool::new(false));
+    cc.egui_ctx.on_end_pass(
+        "yawlab_first_frame",
+        Arc::new(move |_ui| {
+            if done.swap(true, Ordering::Relaxed) {
+                return;
+            }
+            let id = canvas_id.clone();
+            let stamp = Closure::once_into_js(move || {
+                let Some(window) = web_sys::window() else { return };
+                let now = window.performance().map_or(f64::NAN, |p| p.now());
+                if let Some(el) = window.document().and_then(|d| d.get_element_by_id(&id)) {
+                    let _ = el.set_attribute("data-first-frame-ms", &format!("{now:.1}"));
+                }
+            });
+            if let Some(window) = web_sys::window() {
+                let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(stamp.unchecked_ref(), 0);
+            }
+        }),
+    );
+}
+
+/// Stands in for `crate::ui::YawlabApp` until it exists: a label, a button, and the adapter line,
+/// which the real app can show the same way (`cc.wgpu_render_state` at construction, or
+/// `frame.wgpu_render_state()` later).
+struct PlaceholderApp {
+    adapter: String,
+    clicks: u32,
+}
+
+impl PlaceholderApp {
+    fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let adapter = cc.wgpu_render_state.as_ref().map_or_else(
+            || "no wgpu render state".to_owned(),
+            |rs| {
+                let info = rs.adapter.get_info();
+                format!("{:?} - {} ({:?})", info.backend, info.name, info.device_type)
+            },
+        );
+        Self { adapter, clicks: 0 }
+    }
+}
+
+impl eframe::App for PlaceholderApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.heading("yawlab (web placeholder)");
+            ui.label(format!("wgpu adapter: {}", self.adapter));
+            if ui.button(format!("clicked {} times", self.clicks)).clicked() {
+                self.clicks += 1;
+            }
+        });
+    }
+}
