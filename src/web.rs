@@ -102,7 +102,10 @@ fn publish_adapter(canvas: &web_sys::HtmlCanvasElement, cc: &eframe::CreationCon
     let (backend, adapter) = match cc.wgpu_render_state.as_ref() {
         Some(rs) => {
             let info = rs.adapter.get_info();
-            (format!("{:?}", info.backend), format!("{} | {:?} | {} {}", info.name, info.device_type, info.driver, info.driver_info))
+            // On WebGPU wgpu only learns the browser's GPUAdapterInfo.description (empty for
+            // Chrome's SwiftShader) and whether it is a fallback adapter (device_type Cpu).
+            let name = if info.name.is_empty() { "(no description from the browser)" } else { info.name.as_str() };
+            (format!("{:?}", info.backend), format!("{name} | {:?} | {} {}", info.device_type, info.driver, info.driver_info))
         }
         None => ("none".to_owned(), String::new()),
     };

@@ -1,7 +1,7 @@
 // Headless-Chromium test of the web build in dist/.
 //
 //   node web/test.mjs [--dist DIR] [--out DIR] [--modes webgpu,webgl2] [--timeout-ms N]
-//                     [--chromium /usr/bin/chromium] [--no-expect-backend]
+//                     [--chromium /usr/bin/chromium] [--no-expect-backend] [--runs N]
 //
 // For each mode it serves DIST on 127.0.0.1 (an ephemeral port, from this process), starts Debian's
 // Chromium with a new empty profile and that mode's flags, loads index.html, waits for the app's first
@@ -10,7 +10,10 @@
 //   - the app started (index.html sets data-start-error on the canvas otherwise),
 //   - wgpu got the backend the mode is meant to give (src/web.rs writes data-wgpu-backend),
 //   - a screenshot of the canvas is not just the background colour.
-// It prints what it saw, writes OUT/<mode>.png and OUT/report.json, and ends with
+// With --runs N each mode is started N times (a new browser and profile each time) and the
+// first-frame times are summarised; the checks run on every start.
+// It prints what it saw, writes OUT/<mode>.png, OUT/<mode>-gpu.txt (chrome://gpu) and
+// OUT/report.json, and ends with
 // "N passed, N failed"; the exit code is 1 if any check failed.
 
 import { chromium } from "playwright-core";
@@ -29,6 +32,7 @@ const opts = {
   timeoutMs: 120_000,
   chromium: process.env.CHROMIUM ?? "/usr/bin/chromium",
   expectBackend: true,
+  runs: 1,
 };
 const argv = process.argv.slice(2);
 for (let i = 0; i < argv.length; i++) {
@@ -43,6 +47,7 @@ for (let i = 0; i < argv.length; i++) {
   else if (a === "--timeout-ms") opts.timeoutMs = Number(val());
   else if (a === "--chromium") opts.chromium = val();
   else if (a === "--no-expect-backend") opts.expectBackend = false;
+  else if (a === "--runs") opts.runs = Math.max(1, Number(val()));
   else die(`unknown argument ${a}`);
 }
 
@@ -64,6 +69,11 @@ const COMMON_FLAGS = [
 ];
 
 // What each mode adds, and the wgpu backend (wgpu::Backend's Debug name) it must give.
+// Notes on how Playwright starts Chromium (seen with DEBUG=pw:browser, playwright-core 1.66):
+// - it adds --enable-unsafe-swiftshader to every launch; we take it out again
+//   (ignoreDefaultArgs below) so that only the WebGL2 mode has it, as listed here;
+// - it passes its own --enable-features=...; Chromium keeps only the last --enable-features, so in
+//   the WebGPU mode ours (Vulkan) replaces Playwright's list. Screenshots still work.
 const MODES = {
   // WebGPU on SwiftShader's Vulkan (CPU); ANGLE on Vulkan too, so both APIs share one device.
   webgpu: {
@@ -82,6 +92,17 @@ const MODES = {
     backend: "Gl",
   },
 };
+
+// Chromium ships SwiftShader's Vulkan driver; show it only that one, so that a Mesa Vulkan driver
+// installed for other tests (lavapipe, from mesa-vulkan-drivers) does not change what the browser
+// runs on. Seen here: with lavapipe visible, ANGLE picks it in the WebGPU mode and WebGL2 contexts
+// then fail in the page (WebGPU itself still runs on SwiftShader).
+const SWIFTSHADER_ICD = "/usr/lib/chromium/vk_swiftshader_icd.json";
+const browserEnv = { ...process.env };
+if (fs.existsSync(SWIFTSHADER_ICD) && !process.env.WEB_TEST_SYSTEM_VULKAN) {
+  browserEnv.VK_ICD_FILENAMES = SWIFTSHADER_ICD;
+  browserEnv.VK_DRIVER_FILES = SWIFTSHADER_ICD;
+}
 
 for (const m of opts.modes) if (!MODES[m]) die(`unknown mode ${m} (known: ${Object.keys(MODES).join(", ")})`);
 if (!fs.existsSync(path.join(opts.dist, "index.html"))) die(`${opts.dist}/index.html not found: run scripts/web.sh build first`);
@@ -159,12 +180,13 @@ async function analysePng(page, png) {
 }
 
 // ---------------------------------------------------------------- one mode
-async function runMode(mode, baseUrl) {
+async function runMode(mode, baseUrl, run) {
   const spec = MODES[mode];
-  const result = { mode, flags: [...COMMON_FLAGS, ...spec.flags], checks: [], console: [] };
+  const result = { mode, run, flags: [...COMMON_FLAGS, ...spec.flags], checks: [], console: [] };
+  const tag = opts.runs > 1 ? `${mode}#${run}` : mode;
   const check = (name, ok, detail = "") => {
     result.checks.push({ name, ok, detail });
-    console.log(`  [${ok ? "pass" : "FAIL"}] ${mode}: ${name}${detail ? " - " + detail : ""}`);
+    console.log(`  [${ok ? "pass" : "FAIL"}] ${tag}: ${name}${detail ? " - " + detail : ""}`);
   };
 
   const profile = await fsp.mkdtemp(path.join(os.tmpdir(), `yawlab-chromium-${mode}-`));
@@ -175,6 +197,8 @@ async function runMode(mode, baseUrl) {
       executablePath: opts.chromium,
       headless: true,
       args: result.flags,
+      ignoreDefaultArgs: ["--enable-unsafe-swiftshader"],
+      env: browserEnv,
       viewport: { width: 1024, height: 640 },
       deviceScaleFactor: 1,
       timeout: 60_000,
@@ -235,9 +259,9 @@ async function runMode(mode, baseUrl) {
       };
     });
     Object.assign(result, state);
-    console.log(`  ${mode}: wgpu backend=${state.backend} adapter="${state.adapter}"`);
-    console.log(`  ${mode}: browser offers navigator.gpu=${state.hasNavigatorGpu} adapter=${JSON.stringify(state.webgpuAdapter)} webgl2="${state.webgl2}"`);
-    console.log(`  ${mode}: first frame at ${state.firstFrameMs} ms after navigation start (wall ${result.wallMsToFirstFrame} ms incl. goto; wasm fetch ${state.wasmFetchMs} ms)`);
+    console.log(`  ${tag}: wgpu backend=${state.backend} adapter="${state.adapter}"`);
+    console.log(`  ${tag}: browser offers navigator.gpu=${state.hasNavigatorGpu} adapter=${JSON.stringify(state.webgpuAdapter)} webgl2="${state.webgl2}"`);
+    console.log(`  ${tag}: first frame at ${state.firstFrameMs} ms after navigation start (wall ${result.wallMsToFirstFrame} ms incl. goto; wasm fetch ${state.wasmFetchMs} ms)`);
 
     check("app started", !state.startError && state.firstFrameMs !== null,
       state.startError ? state.startError : state.firstFrameMs === null ? `no first frame within ${opts.timeoutMs} ms` : `first frame ${state.firstFrameMs} ms`);
@@ -255,6 +279,37 @@ async function runMode(mode, baseUrl) {
       `${px.width}x${px.height}, bg ${px.background}, ${(100 * px.nonBackgroundFraction).toFixed(2)}% other pixels, ${px.distinctColours} colours -> ${shotPath}`);
 
     check("no console error, uncaught exception or failed request", errors.length === 0, errors.slice(0, 5).join(" | "));
+
+    // What Chromium itself says about its GPU setup in this mode (for whoever debugs a failure).
+    if (run === 1) {
+      try {
+        await page.goto("chrome://gpu", { timeout: 30_000 });
+        await page.waitForTimeout(500);
+        // The page is web components: walk the shadow roots for the text.
+        const text = await page.evaluate(() => {
+          const skip = new Set(["STYLE", "SCRIPT", "TEMPLATE"]);
+          const block = new Set(["DIV", "TR", "LI", "H3", "P", "BR", "PRE"]);
+          const walk = (root) => {
+            let out = "";
+            for (const n of root.childNodes) {
+              if (n.nodeType === Node.TEXT_NODE) out += n.textContent;
+              else if (n.nodeType === Node.ELEMENT_NODE && !skip.has(n.tagName)) {
+                if (n.shadowRoot) out += walk(n.shadowRoot);
+                out += walk(n);
+                if (block.has(n.tagName)) out += "\n";
+              }
+            }
+            return out;
+          };
+          return walk(document.body).replace(/\n\s*\n+/g, "\n");
+        });
+        const gpuPath = path.join(opts.out, `${mode}-gpu.txt`);
+        await fsp.writeFile(gpuPath, text);
+        result.gpuInfo = gpuPath;
+      } catch (err) {
+        result.gpuInfo = `chrome://gpu not read: ${err.message.split("\n")[0]}`;
+      }
+    }
   } catch (err) {
     check("run completed", false, String(err?.message ?? err).split("\n")[0]);
   } finally {
@@ -270,7 +325,13 @@ const baseUrl = `http://127.0.0.1:${server.address().port}/`;
 console.log(`web/test.mjs: serving ${opts.dist} at ${baseUrl}; chromium ${opts.chromium}; modes ${opts.modes.join(", ")}`);
 const results = [];
 try {
-  for (const mode of opts.modes) results.push(await runMode(mode, baseUrl));
+  for (const mode of opts.modes) {
+    for (let run = 1; run <= opts.runs; run++) results.push(await runMode(mode, baseUrl, run));
+    const times = results.filter((r) => r.mode === mode && r.firstFrameMs != null).map((r) => r.firstFrameMs).sort((a, b) => a - b);
+    if (opts.runs > 1 && times.length) {
+      console.log(`  ${mode}: first frame over ${times.length} starts: min ${times[0]} ms, median ${times[Math.floor(times.length / 2)]} ms, max ${times.at(-1)} ms`);
+    }
+  }
 } finally {
   server.close();
 }
