@@ -16,7 +16,8 @@
 # Settings (environment):
 #   WEB_NIGHTLY=nightly               rustup toolchain that builds the wasm
 #   WEB_RUST_SRC_SUITE=sid            Debian suite(s) to take rust-src from, space-separated
-#   WEB_RUST_SRC_VERSION=             pin a rust-src package version (default: the suite's candidate)
+#   WEB_RUST_SRC_VERSION=             pin a rust-src package version (default: the suite's candidate);
+#                                     'auto': the newest one in the suites of the nightly's Rust x.y
 #   WEB_DEBIAN_MIRROR=                Debian mirror (default: the one in this machine's apt sources)
 #   WEB_PROFILE=release               cargo profile of the wasm build
 #   WEB_JOBS=1                        cargo -j for the wasm build (2 shared cores: 1 is polite)
@@ -126,20 +127,41 @@ apt_update() {
   touch "$APT/state/updated"
 }
 
-# The rust-src version to use: the pin, or the private suites' candidate.
+nightly_minor() { nightly_version | awk '{ print $2 }' | cut -d- -f1 | cut -d. -f1,2; }
+
+# The rust-src version to use: the pin; with 'auto' the newest on offer whose Rust release is the
+# nightly's x.y; else the private suites' candidate.
 rust_src_wanted() {
-  if [ -n "${WEB_RUST_SRC_VERSION:-}" ]; then echo "$WEB_RUST_SRC_VERSION"; return; fi
-  papt apt-cache policy rust-src 2>/dev/null | awk '/Candidate:/ { print $2 }'
+  case "${WEB_RUST_SRC_VERSION:-}" in
+    "") papt apt-cache policy rust-src 2>/dev/null | awk '/Candidate:/ { print $2 }' ;;
+    auto) papt apt-cache madison rust-src 2>/dev/null | awk -F'|' -v w="$(nightly_minor)." '{ gsub(/ /, "", $2); if (index($2, w) == 1) print $2 }' |
+      sort -u | sort_debian_versions | tail -n1 ;;
+    *) echo "$WEB_RUST_SRC_VERSION" ;;
+  esac
+}
+
+# Sorts Debian versions, lowest first (dpkg's own ordering).
+sort_debian_versions() {
+  local versions=() v i j tmp
+  while read -r v; do versions+=("$v"); done
+  for ((i = 1; i < ${#versions[@]}; i++)); do
+    for ((j = i; j > 0; j--)); do
+      if dpkg --compare-versions "${versions[j - 1]}" gt "${versions[j]}"; then
+        tmp="${versions[j]}"; versions[j]="${versions[j - 1]}"; versions[j - 1]="$tmp"
+      else break; fi
+    done
+  done
+  [ "${#versions[@]}" -eq 0 ] || printf '%s\n' "${versions[@]}"
 }
 
 # Finds or fetches the library sources; sets SRC_ROOT and SRC_PKG_VERSION.
 ensure_rust_src() {
   need dpkg-deb "Debian's dpkg"
   need apt-get "Debian's apt"
-  local pinned="${WEB_RUST_SRC_VERSION:-}" ver dir
+  local pinned="${WEB_RUST_SRC_VERSION:-}" ver
   mkdir -p "$SRC_STORE"
   # A pinned version already unpacked: no network at all.
-  if [ -n "$pinned" ] && [ -f "$SRC_STORE/$pinned/library/Cargo.lock" ]; then
+  if [ -n "$pinned" ] && [ "$pinned" != auto ] && [ -f "$SRC_STORE/$pinned/library/Cargo.lock" ]; then
     SRC_PKG_VERSION="$pinned"
   else
     apt_setup
@@ -149,7 +171,7 @@ ensure_rust_src() {
     fi
     ver="$(rust_src_wanted)"
     if [ -z "$ver" ] || [ "$ver" = "(none)" ]; then
-      die "no rust-src in suite(s) '${WEB_RUST_SRC_SUITE:-sid}' of $(debian_mirror) (apt-cache policy rust-src with $APT/sources.list)"
+      die "no rust-src${pinned:+ matching '$pinned' (nightly: $(nightly_version))} in suite(s) '${WEB_RUST_SRC_SUITE:-sid}' of $(debian_mirror); on offer: $(papt apt-cache madison rust-src | awk -F'|' '{ gsub(/ /, "", $2); printf "%s ", $2 }')"
     fi
     SRC_PKG_VERSION="$ver"
     if [ ! -f "$SRC_STORE/$ver/library/Cargo.lock" ]; then
@@ -188,12 +210,12 @@ rust_src_upstream() { sed 's/^rustc-//' "$SRC_STORE/$SRC_PKG_VERSION/upstream" 2
 # Warn (do not stop) when the sources are not of the nightly's minor release: such pairs rarely build.
 compare_versions() {
   local nv sv
-  nv="$(nightly_version | awk '{ print $2 }' | cut -d- -f1 | cut -d. -f1,2)"
+  nv="$(nightly_minor)"
   sv="$(rust_src_upstream | cut -d. -f1,2)"
   if [ "$nv" != "$sv" ]; then
     say "warning: rust-src $SRC_PKG_VERSION holds the library of Rust $(rust_src_upstream), the nightly is $(nightly_version);"
     say "         -Zbuild-std only builds when the two are close (this pair is untested). Pin one of Rust $nv:"
-    say "         WEB_RUST_SRC_SUITE='sid trixie-backports' WEB_RUST_SRC_VERSION=<version> (see: scripts/web.sh toolchain)"
+    say "         WEB_RUST_SRC_SUITE='sid trixie-backports' WEB_RUST_SRC_VERSION=auto picks one"
   fi
 }
 
@@ -285,7 +307,7 @@ cargo_wasm() {
     || grep -qF -- "--> $SRC_ROOT" "$log" || grep -qF "$SRC_ROOT/Cargo.lock" "$log"; then
     say "error: the standard library sources of Debian's rust-src $SRC_PKG_VERSION (Rust $(rust_src_upstream))"
     say "       do not build with this nightly: $(nightly_version)."
-    say "       The nightly is fixed by the machine image, so use a rust-src of Rust $(nightly_version | awk '{ print $2 }' | cut -d- -f1 | cut -d. -f1,2).x, e.g."
+    say "       The nightly is fixed by the machine image, so use a rust-src of Rust $(nightly_minor).x, e.g."
     local alt
     alt="$(WEB_RUST_SRC_SUITE="sid trixie-backports" suggest_rust_src || true)"
     [ -n "$alt" ] && say "       $alt"
@@ -297,10 +319,12 @@ cargo_wasm() {
 # Lists rust-src versions in sid and trixie-backports whose Rust release matches the nightly's.
 suggest_rust_src() {
   local want saved_apt="$APT"
-  want="$(nightly_version | awk '{ print $2 }' | cut -d- -f1 | cut -d. -f1,2)"
+  want="$(nightly_minor)"
   APT="$TOOLS/apt-suggest"
   apt_setup >/dev/null 2>&1 && apt_update >/dev/null 2>&1 || { APT="$saved_apt"; return 1; }
-  papt apt-cache madison rust-src | awk -F'|' -v w="$want" '{ gsub(/ /, "", $2); split($3, a, " "); if (index($2, w ".") == 1) print "WEB_RUST_SRC_SUITE=\"sid " a[2] "\" WEB_RUST_SRC_VERSION=" $2 }' | head -n1
+  papt apt-cache madison rust-src | awk -F'|' -v w="$want" '{
+    gsub(/ /, "", $2); split($3, a, " "); split(a[2], b, "/")
+    if (index($2, w ".") == 1) print "WEB_RUST_SRC_SUITE=" b[1] " WEB_RUST_SRC_VERSION=" $2 }' | head -n1
   APT="$saved_apt"
 }
 
