@@ -20,9 +20,12 @@
 #                                     'auto': the newest one in the suites of the nightly's Rust x.y
 #   WEB_DEBIAN_MIRROR=                Debian mirror (default: the one in this machine's apt sources)
 #   WEB_PROFILE=release               cargo profile of the wasm build
-#   WEB_JOBS=1                        cargo -j for the wasm build (2 shared cores: 1 is polite)
+#   WEB_JOBS=1                        cargo -j for the wasm build (1 on a shared dev machine;
+#                                     when CI=true the default is all cores)
 #   WEB_WASM_OPT=1                    run wasm-opt (npm binaryen) on the wasm; 0 skips it
-#   WEB_WASM_OPT_LEVEL=-Os            wasm-opt optimisation flag
+#   WEB_WASM_OPT_LEVEL=-O1            wasm-opt flag. Measured on the hello-world probe (8.92 MB after
+#                                     wasm-bindgen, 2.71 MB gzipped): -O1 27 s 6.71 MB (2.43 gz),
+#                                     -Os 94 s 6.40 MB (2.45), -Oz 137 s 6.27 MB (2.44)
 #   WEB_TEST_MODES=webgpu,webgl2      browser modes scripts/web.sh test runs
 #   WEB_TOOLCHAIN_DIR=.web-toolchain  cache; CARGO_TARGET_DIR (default target/web) the build's
 set -euo pipefail
@@ -33,7 +36,7 @@ DIST="$ROOT/dist"
 WEBDIR="$ROOT/web"
 NIGHTLY="${WEB_NIGHTLY:-nightly}"
 PROFILE="${WEB_PROFILE:-release}"
-JOBS="${WEB_JOBS:-1}"
+if [ "${CI:-}" = true ]; then JOBS="${WEB_JOBS:-$(nproc)}"; else JOBS="${WEB_JOBS:-1}"; fi
 TARGET=wasm32-unknown-unknown
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target/web}"
 
@@ -195,7 +198,10 @@ fetch_rust_src() {
   say "downloaded $(basename "$deb"), $(human "$(filesize "$deb")"); unpacking (dpkg -x, not installed)"
   dpkg -x "$deb" "$tmp/x"
   lib="$(find "$tmp/x/usr/src" -mindepth 2 -maxdepth 2 -type d -name library | head -n1)"
-  [ -n "$lib" ] && [ -f "$lib/Cargo.lock" ] || { rm -rf "$tmp"; die "rust-src $ver has no usr/src/rustc-*/library/Cargo.lock"; }
+  if [ -z "$lib" ] || [ ! -f "$lib/Cargo.lock" ]; then
+    rm -rf "$tmp"
+    die "rust-src $ver has no usr/src/rustc-*/library/Cargo.lock"
+  fi
   # Only library/ is needed (80 MB of the 450 MB unpacked): keep that, drop the rest.
   rm -rf "${SRC_STORE:?}/$ver"
   mkdir -p "$SRC_STORE/$ver"
@@ -283,8 +289,10 @@ install_chromium() {
 
 # ------------------------------------------------------------------ build
 crate_lib_name() {
-  (cd "$ROOT" && cargo +stable metadata --no-deps --format-version 1 --offline 2>/dev/null || cargo +stable metadata --no-deps --format-version 1) |
-    python3 -c 'import json, sys
+  (
+    cd "$ROOT"
+    cargo +stable metadata --no-deps --format-version 1 --offline 2>/dev/null || cargo +stable metadata --no-deps --format-version 1
+  ) | python3 -c 'import json, sys
 m = json.load(sys.stdin)
 libs = [t["name"] for p in m["packages"] for t in p["targets"] if "lib" in t["kind"] or "rlib" in t["kind"]]
 print(libs[0] if libs else "")'
@@ -355,7 +363,7 @@ cmd_build() {
   ensure_wasm_bindgen
   [ "${WEB_WASM_OPT:-1}" = 0 ] || ensure_npm
 
-  local lib wasm out_wasm raw_size bg_size opt_size stamp sum
+  local lib wasm raw_size bg_size bg_gz opt_size stamp sum
   lib="$(crate_lib_name)"
   [ -n "$lib" ] || die "no library target in $ROOT/Cargo.toml (the web build compiles the lib as a cdylib)"
   phase "cargo build of $lib for $TARGET (nightly, build-std)" cargo_wasm
@@ -365,7 +373,7 @@ cmd_build() {
   raw_size="$(filesize "$wasm")"
 
   # wasm-bindgen and wasm-opt only when the wasm (or the tools, or index.html) changed.
-  sum="$( { sha256sum "$wasm" "$WEBDIR/index.html" | cut -d' ' -f1; echo "$WB_VERSION ${WEB_WASM_OPT:-1} ${WEB_WASM_OPT_LEVEL:--Os}"; } | sha256sum | cut -d' ' -f1)"
+  sum="$( { sha256sum "$wasm" "$WEBDIR/index.html" | cut -d' ' -f1; echo "$WB_VERSION ${WEB_WASM_OPT:-1} ${WEB_WASM_OPT_LEVEL:--O1}"; } | sha256sum | cut -d' ' -f1)"
   stamp="$DIST/.web-build-stamp"
   if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$sum" ] && [ -f "$DIST/yawlab_bg.wasm" ]; then
     say "dist/ is up to date with $wasm"
@@ -374,11 +382,12 @@ cmd_build() {
     mkdir -p "$DIST.new"
     phase "wasm-bindgen --target web" "$WASM_BINDGEN" --target web --no-typescript --out-dir "$DIST.new" --out-name yawlab "$wasm"
     bg_size="$(filesize "$DIST.new/yawlab_bg.wasm")"
+    bg_gz="$(gzip -9c "$DIST.new/yawlab_bg.wasm" | wc -c)"
     if [ "${WEB_WASM_OPT:-1}" != 0 ]; then
       local feats
       if feats="$(wasm_opt_features)"; then
         # shellcheck disable=SC2086
-        phase "wasm-opt ${WEB_WASM_OPT_LEVEL:--Os}" "$WEBDIR/node_modules/.bin/wasm-opt" "${WEB_WASM_OPT_LEVEL:--Os}" $feats \
+        phase "wasm-opt ${WEB_WASM_OPT_LEVEL:--O1}" "$WEBDIR/node_modules/.bin/wasm-opt" "${WEB_WASM_OPT_LEVEL:--O1}" $feats \
           "$DIST.new/yawlab_bg.wasm" -o "$DIST.new/yawlab_bg.opt.wasm"
         mv "$DIST.new/yawlab_bg.opt.wasm" "$DIST.new/yawlab_bg.wasm"
       else
@@ -389,9 +398,11 @@ cmd_build() {
     cp "$WEBDIR/index.html" "$DIST.new/index.html"
     echo "$sum" >"$DIST.new/.web-build-stamp"
     {
-      echo "cargo ($PROFILE)   $(human "$raw_size")"
-      echo "wasm-bindgen       $(human "$bg_size")"
-      echo "served (gzip -9)   $(human "$(gzip -9c "$DIST.new/yawlab_bg.wasm" | wc -c)") of $(human "$opt_size")"
+      echo "wasm from cargo ($PROFILE): $(human "$raw_size")"
+      echo "after wasm-bindgen:        $(human "$bg_size"), gzip -9: $(human "$bg_gz")"
+      if [ "$opt_size" != "$bg_size" ]; then
+        echo "after wasm-opt ${WEB_WASM_OPT_LEVEL:--O1}:        $(human "$opt_size"), gzip -9: $(human "$(gzip -9c "$DIST.new/yawlab_bg.wasm" | wc -c)")"
+      fi
     } >"$DIST.new/.sizes"
     rm -rf "$DIST"
     mv "$DIST.new" "$DIST"
