@@ -20,6 +20,9 @@
 #                                     'auto': the newest one in the suites of the nightly's Rust x.y
 #   WEB_DEBIAN_MIRROR=                Debian mirror (default: the one in this machine's apt sources)
 #   WEB_PROFILE=release               cargo profile of the wasm build
+#   WEB_RUSTFLAGS=                    RUSTFLAGS of the wasm build (the caller's RUSTFLAGS are not used:
+#                                     flags meant for the host, like -Ctarget-cpu=native, break wasm;
+#                                     wgpu 30 needs no --cfg=web_sys_unstable_apis)
 #   WEB_JOBS=1                        cargo -j for the wasm build (1 on a shared dev machine;
 #                                     when CI=true the default is all cores)
 #   WEB_WASM_OPT=1                    run wasm-opt (npm binaryen) on the wasm; 0 skips it
@@ -305,7 +308,11 @@ cargo_wasm() {
   say "  with __CARGO_TESTS_ONLY_SRC_ROOT=$SRC_ROOT, CARGO_TARGET_DIR=$CARGO_TARGET_DIR (log: $log)"
   local rc
   set +e
-  (cd "$ROOT" && __CARGO_TESTS_ONLY_SRC_ROOT="$SRC_ROOT" cargo "+$NIGHTLY" rustc --lib --crate-type cdylib \
+  # The caller's RUSTFLAGS are dropped (a .cargo/config.toml [target.wasm32-unknown-unknown]
+  # rustflags then still applies); WEB_RUSTFLAGS replaces them.
+  local envs=(-u RUSTFLAGS)
+  [ -z "${WEB_RUSTFLAGS:-}" ] || envs+=("RUSTFLAGS=$WEB_RUSTFLAGS")
+  (cd "$ROOT" && env "${envs[@]}" __CARGO_TESTS_ONLY_SRC_ROOT="$SRC_ROOT" cargo "+$NIGHTLY" rustc --lib --crate-type cdylib \
     --target "$TARGET" -Zbuild-std=std,panic_abort --profile "$PROFILE" -j "$JOBS" 2>&1) | tee "$log" >&2
   rc="${PIPESTATUS[0]}"
   set -e

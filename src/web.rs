@@ -47,7 +47,7 @@ impl WebHandle {
             Some("webgl" | "gl") => Some(wgpu::Backends::GL),
             Some(other) => return Err(JsValue::from_str(&format!("unknown backend {other:?}: use auto, webgpu or webgl"))),
         };
-        if let (Some(backends), eframe::egui_wgpu::WgpuSetup::CreateNew(create_new)) =
+        if let (Some(backends), egui_wgpu::WgpuSetup::CreateNew(create_new)) =
             (backends, &mut web_options.wgpu_options.wgpu_setup)
         {
             create_new.instance_descriptor.backends = backends;
