@@ -1,4 +1,9 @@
-//! Browser entry point (wasm32 only; `lib.rs` declares it `#[cfg(target_arch = "wasm32")] mod web;`).
+//! Browser entry point (wasm32 only; `lib.rs` declares it
+//! `#[cfg(all(target_arch = "wasm32", feature = "gui"))] mod web;`).
+//!
+//! Owns only the glue between the page and eframe: finding the canvas, choosing the wgpu backends,
+//! starting `eframe::WebRunner`, and reporting what the browser gave. It owns no app state and no UI
+//! (that is `ui::YawlabApp`), and builds nothing natively.
 //!
 //! `index.html` loads the wasm-bindgen output and does
 //! `await new WebHandle().start("yawlab_canvas", backend)`, where `backend` is `null`/`"auto"`
@@ -27,16 +32,21 @@ pub struct WebHandle {
 impl WebHandle {
     /// Installs the console logger and eframe's panic handler.
     #[wasm_bindgen(constructor)]
-    #[expect(clippy::new_without_default)]
     pub fn new() -> Self {
         // A second WebHandle would find the logger set already; that is fine.
         let _ = eframe::WebLogger::init(log::LevelFilter::Info);
-        Self { runner: eframe::WebRunner::new() }
+        Self {
+            runner: eframe::WebRunner::new(),
+        }
     }
 
     /// Starts the app on the canvas `canvas_id` (default `yawlab_canvas`).
     /// `backend`: `None`/`"auto"`, `"webgpu"` or `"webgl"`.
-    pub async fn start(&self, canvas_id: Option<String>, backend: Option<String>) -> Result<(), JsValue> {
+    pub async fn start(
+        &self,
+        canvas_id: Option<String>,
+        backend: Option<String>,
+    ) -> Result<(), JsValue> {
         let canvas_id = canvas_id.unwrap_or_else(|| CANVAS_ID.to_owned());
         let canvas = find_canvas(&canvas_id)?;
 
@@ -45,7 +55,11 @@ impl WebHandle {
             None | Some("" | "auto") => None,
             Some("webgpu") => Some(wgpu::Backends::BROWSER_WEBGPU),
             Some("webgl" | "gl") => Some(wgpu::Backends::GL),
-            Some(other) => return Err(JsValue::from_str(&format!("unknown backend {other:?}: use auto, webgpu or webgl"))),
+            Some(other) => {
+                return Err(JsValue::from_str(&format!(
+                    "unknown backend {other:?}: use auto, webgpu or webgl"
+                )));
+            }
         };
         if let (Some(backends), egui_wgpu::WgpuSetup::CreateNew(create_new)) =
             (backends, &mut web_options.wgpu_options.wgpu_setup)
@@ -104,8 +118,18 @@ fn publish_adapter(canvas: &web_sys::HtmlCanvasElement, cc: &eframe::CreationCon
             let info = rs.adapter.get_info();
             // On WebGPU wgpu only learns the browser's GPUAdapterInfo.description (empty for
             // Chrome's SwiftShader) and whether it is a fallback adapter (device_type Cpu).
-            let name = if info.name.is_empty() { "(no description from the browser)" } else { info.name.as_str() };
-            (format!("{:?}", info.backend), format!("{name} | {:?} | {} {}", info.device_type, info.driver, info.driver_info))
+            let name = if info.name.is_empty() {
+                "(no description from the browser)"
+            } else {
+                info.name.as_str()
+            };
+            (
+                format!("{:?}", info.backend),
+                format!(
+                    "{name} | {:?} | {} {}",
+                    info.device_type, info.driver, info.driver_info
+                ),
+            )
         }
         None => ("none".to_owned(), String::new()),
     };
@@ -126,14 +150,19 @@ fn mark_first_frame(cc: &eframe::CreationContext<'_>, canvas_id: String) {
             }
             let id = canvas_id.clone();
             let stamp = Closure::once_into_js(move || {
-                let Some(window) = web_sys::window() else { return };
+                let Some(window) = web_sys::window() else {
+                    return;
+                };
                 let now = window.performance().map_or(f64::NAN, |p| p.now());
                 if let Some(el) = window.document().and_then(|d| d.get_element_by_id(&id)) {
                     let _ = el.set_attribute("data-first-frame-ms", &format!("{now:.1}"));
                 }
             });
             if let Some(window) = web_sys::window() {
-                let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(stamp.unchecked_ref(), 0);
+                let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(
+                    stamp.unchecked_ref(),
+                    0,
+                );
             }
         }),
     );
@@ -153,7 +182,10 @@ impl PlaceholderApp {
             || "no wgpu render state".to_owned(),
             |rs| {
                 let info = rs.adapter.get_info();
-                format!("{:?} - {} ({:?})", info.backend, info.name, info.device_type)
+                format!(
+                    "{:?} - {} ({:?})",
+                    info.backend, info.name, info.device_type
+                )
             },
         );
         Self { adapter, clicks: 0 }
@@ -165,7 +197,10 @@ impl eframe::App for PlaceholderApp {
         egui::CentralPanel::default().show(ui, |ui| {
             ui.heading("yawlab (web placeholder)");
             ui.label(format!("wgpu adapter: {}", self.adapter));
-            if ui.button(format!("clicked {} times", self.clicks)).clicked() {
+            if ui
+                .button(format!("clicked {} times", self.clicks))
+                .clicked()
+            {
                 self.clicks += 1;
             }
         });
