@@ -70,8 +70,10 @@ const COMMON_FLAGS = [
 
 // What each mode adds, and the wgpu backend (wgpu::Backend's Debug name) it must give.
 // Notes on how Playwright starts Chromium (seen with DEBUG=pw:browser, playwright-core 1.66):
-// - it adds --enable-unsafe-swiftshader to every launch; we take it out again
-//   (ignoreDefaultArgs below) so that only the WebGL2 mode has it, as listed here;
+// - it adds --enable-unsafe-swiftshader to every launch; we take it out again in the WebGPU mode
+//   (ignoreDefaultArgs below) so that only the WebGL2 mode has it, as listed here. (Without it
+//   Chromium 156 still gives WebGL2 on SwiftShader, through its deprecated automatic fallback,
+//   and logs a warning that this fallback will go.);
 // - it passes its own --enable-features=...; Chromium keeps only the last --enable-features, so in
 //   the WebGPU mode ours (Vulkan) replaces Playwright's list. Screenshots still work.
 const MODES = {
@@ -197,7 +199,9 @@ async function runMode(mode, baseUrl, run) {
       executablePath: opts.chromium,
       headless: true,
       args: result.flags,
-      ignoreDefaultArgs: ["--enable-unsafe-swiftshader"],
+      // Playwright filters ignoreDefaultArgs out of our args too, so only ask for it where we do
+      // not pass the flag ourselves.
+      ignoreDefaultArgs: spec.flags.includes("--enable-unsafe-swiftshader") ? [] : ["--enable-unsafe-swiftshader"],
       env: browserEnv,
       viewport: { width: 1024, height: 640 },
       deviceScaleFactor: 1,
