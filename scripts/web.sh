@@ -318,7 +318,9 @@ cargo_wasm() {
   set -e
   [ "$rc" -eq 0 ] && return 0
   # Did the standard library itself fail (its sources do not fit this nightly), or our code?
-  if grep -qE "could not compile \`(core|alloc|std|compiler_builtins|panic_abort|panic_unwind|unwind|std_detect|proc_macro|rustc-std-workspace-[a-z]+|cfg-if|hashbrown|libc|dlmalloc|adler2|miniz_oxide|gimli|addr2line|object|memchr|rustc-demangle)\`" "$log" \
+  # (Only the crates that live in library/ are named: std's crates.io dependencies, like libc or
+  # hashbrown, are also ordinary dependencies of the app.)
+  if grep -qE "could not compile \`(core|alloc|std|compiler_builtins|panic_abort|panic_unwind|unwind|std_detect|proc_macro|sysroot|rustc-std-workspace-[a-z]+)\`" "$log" \
     || grep -qF -- "--> $SRC_ROOT" "$log" || grep -qF "$SRC_ROOT/Cargo.lock" "$log"; then
     say "error: the standard library sources of Debian's rust-src $SRC_PKG_VERSION (Rust $(rust_src_upstream))"
     say "       do not build with this nightly: $(nightly_version)."
