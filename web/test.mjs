@@ -93,6 +93,18 @@ const MODES = {
     flags: ["--enable-unsafe-swiftshader"],
     backend: "Gl",
   },
+  // Not run by default: the WebGPU browser, with the page asking for WebGL (index.html?backend=webgl).
+  "webgl-forced": {
+    flags: [
+      "--enable-unsafe-webgpu",
+      "--use-webgpu-adapter=swiftshader",
+      "--enable-features=Vulkan",
+      "--use-vulkan=swiftshader",
+      "--use-angle=vulkan",
+    ],
+    query: "?backend=webgl",
+    backend: "Gl",
+  },
 };
 
 // Chromium ships SwiftShader's Vulkan driver; show it only that one, so that a Mesa Vulkan driver
@@ -219,7 +231,7 @@ async function runMode(mode, baseUrl, run) {
     page.on("response", (res) => { if (res.status() >= 400) errors.push(`HTTP ${res.status()}: ${res.url()}`); });
 
     const t0 = Date.now();
-    await page.goto(baseUrl, { waitUntil: "load", timeout: opts.timeoutMs });
+    await page.goto(baseUrl + (spec.query ?? ""), { waitUntil: "load", timeout: opts.timeoutMs });
     const canvas = page.locator("#yawlab_canvas");
     await page.waitForFunction(
       () => {
