@@ -236,6 +236,13 @@ fn bad_input_is_named_with_its_value_and_range() {
     assert!(err.contains("FROM:TO:N"), "{err}");
     let err = fails(&["bode", "--speed", "100", "--freq-hz", "0,1"]);
     assert!(err.contains("--freq-hz 0"), "{err}");
+    // Requests too big for memory are refused up front, naming the values.
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--duration", "3600", "--output-step", "1e-6"]);
+    assert!(err.contains("samples") && err.contains("3600"), "{err}");
+    let err = fails(&["sweep", "--input", "step", "--speeds", "30:150:100000000"]);
+    assert!(err.contains("100000000"), "{err}");
+    let err = fails(&["simulate", "--speed", "100", "--input", "sine", "--period-s", "0"]);
+    assert!(err.contains("--period-s") && err.contains("> 0"), "{err}");
 }
 
 #[test]

@@ -43,8 +43,8 @@ pub fn run(args: &BodeArgs) -> anyhow::Result<()> {
         if !(args.from_hz > 0.0 && args.to_hz >= args.from_hz && args.from_hz.is_finite() && args.to_hz.is_finite()) {
             anyhow::bail!("--from {} --to {}: need 0 < from <= to, finite (Hz)", args.from_hz, args.to_hz);
         }
-        if args.points == 0 {
-            anyhow::bail!("--points 0: need at least 1");
+        if !(1..=1_000_000).contains(&args.points) {
+            anyhow::bail!("--points {} is outside the allowed range 1..=1000000", args.points);
         }
         log_frequencies_hz(args.from_hz, args.to_hz, args.points)
     } else {

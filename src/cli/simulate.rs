@@ -36,6 +36,12 @@ pub enum MethodArg {
     Rk4,
 }
 
+/// The most output samples one run may ask for.
+const MAX_OUTPUT_SAMPLES: f64 = 10_000_000.0;
+
+/// The most speeds one sweep may ask for.
+const MAX_SWEEP_SPEEDS: usize = 1_000_000;
+
 /// Integration options shared by `simulate` and `sweep`.
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
@@ -75,6 +81,15 @@ impl RunArgs {
         positive("rtol", self.rtol, 0.1)?;
         positive("atol", self.atol, 1.0)?;
         positive("dt", self.dt_s, 0.1)?;
+        // Keep the output (and the RK4 step count) to what memory and patience allow.
+        let samples = self.duration_s / self.output_step_s;
+        if samples > MAX_OUTPUT_SAMPLES {
+            anyhow::bail!(
+                "--duration {} / --output-step {} = {samples:.0} samples; the allowed range is at most {MAX_OUTPUT_SAMPLES}",
+                self.duration_s,
+                self.output_step_s
+            );
+        }
         let method = match self.method {
             MethodArg::Rk23 => Method::Rk23(Tolerances { rtol: self.rtol, atol: self.atol }),
             MethodArg::Rk4 => Method::Rk4 { dt_s: self.dt_s },
@@ -181,6 +196,9 @@ fn parse_speeds(text: &str) -> anyhow::Result<Vec<f64>> {
     let n: usize = n.parse().map_err(|_| bad())?;
     if n == 0 || !from.is_finite() || !to.is_finite() {
         return Err(bad());
+    }
+    if n > MAX_SWEEP_SPEEDS {
+        anyhow::bail!("--speeds {text}: N = {n} is outside the allowed range 1..={MAX_SWEEP_SPEEDS}");
     }
     if n == 1 {
         return Ok(vec![from]);

@@ -29,8 +29,8 @@ pub fn run(args: &TireArgs) -> anyhow::Result<()> {
     if !(args.max_slip_deg.is_finite() && args.max_slip_deg > 0.0 && args.max_slip_deg < 90.0) {
         anyhow::bail!("--max-slip-deg {} is outside the allowed range (0, 90)", args.max_slip_deg);
     }
-    if args.points < 2 {
-        anyhow::bail!("--points {}: need at least 2", args.points);
+    if !(2..=1_000_000).contains(&args.points) {
+        anyhow::bail!("--points {} is outside the allowed range 2..=1000000", args.points);
     }
     let params = args.vehicle.load()?;
     let model = NonlinearModel::new(&params)?;
