@@ -10,12 +10,16 @@
 //!   functions, frequency response, steady-state gains, handling figures, poles and zeros.
 //! - [`sim`] owns time: inputs, integrators, and the [`sim::Simulation`] that steps a model.
 //!   `sim::thread` (native only) owns the one live simulation of the visualiser.
-//! - `render` and `ui` (feature `gui`) only show what the four above compute.
+//! - [`export`] owns the text formats written for other programs (the time-trace CSV).
+//! - `render` and `ui` (feature `gui`) only show what the four above compute; `ui::files` is the one
+//!   place the visualiser touches files (natively) or downloads and uploads (in the browser).
+//! - `web` (feature `gui`, wasm32 only) starts `ui::YawlabApp` in the page with eframe's web runner.
 //!
 //! The core (model, tire, analysis, sim) uses no GPU, UI, thread, file or clock, so it builds for
 //! the browser and is tested without a display.
 
 pub mod analysis;
+pub mod export;
 pub mod model;
 pub mod sim;
 pub mod tire;
@@ -24,3 +28,5 @@ pub mod tire;
 pub mod render;
 #[cfg(feature = "gui")]
 pub mod ui;
+#[cfg(all(target_arch = "wasm32", feature = "gui"))]
+mod web;

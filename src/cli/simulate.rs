@@ -2,6 +2,7 @@
 
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
+use yawlab::export::{TRACE_COLUMNS, trace_row};
 use yawlab::model::{GRAVITY_MPS2, Model, ModelKind, VehicleParams, kmh_to_mps};
 use yawlab::sim::{self, Method, RunOptions, Sample, Tolerances, summarize};
 
@@ -115,39 +116,8 @@ pub struct SimulateArgs {
     csv: Option<String>,
 }
 
-/// The columns of `simulate`'s output.
-pub const SIMULATE_COLUMNS: [&str; 13] = [
-    "t_s",
-    "steer_deg",
-    "v_mps",
-    "r_radps",
-    "beta_deg",
-    "alpha_f_deg",
-    "alpha_r_deg",
-    "fy_f_n",
-    "fy_r_n",
-    "ay_g",
-    "x_m",
-    "y_m",
-    "psi_deg",
-];
-
 fn row(s: &Sample) -> Vec<f64> {
-    vec![
-        s.t_s,
-        s.steer_rad.to_degrees(),
-        s.v_mps,
-        s.r_radps,
-        s.beta_rad.to_degrees(),
-        s.alpha_f_rad.to_degrees(),
-        s.alpha_r_rad.to_degrees(),
-        s.fy_front_axle_n,
-        s.fy_rear_axle_n,
-        s.ay_mps2 / GRAVITY_MPS2,
-        s.x_m,
-        s.y_m,
-        s.psi_rad.to_degrees(),
-    ]
+    trace_row(s).to_vec()
 }
 
 /// Runs `simulate`.
@@ -162,10 +132,10 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
         eprintln!("yawlab: note: the car {d}; output stops there");
     }
     if let Some(dest) = &args.csv {
-        return write_csv(dest, &SIMULATE_COLUMNS, &rows);
+        return write_csv(dest, &TRACE_COLUMNS, &rows);
     }
     let cells: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|v| format!("{v:.5}")).collect()).collect();
-    print_table(&SIMULATE_COLUMNS, &cells);
+    print_table(&TRACE_COLUMNS, &cells);
     Ok(())
 }
 

@@ -1,0 +1,98 @@
+//! The text formats yawlab writes for other programs: the time trace as CSV, one row per sample, in the
+//! units its header names (degrees and g at this edge; SI inside). `yawlab simulate --csv` writes it for
+//! one run, the visualiser exports its live run with an extra `model` column.
+//!
+//! Text only: where it goes (a file, stdout, a browser download) is the caller's. The core's types are
+//! read, never changed.
+
+use std::fmt::Write as _;
+
+use crate::model::GRAVITY_MPS2;
+use crate::sim::Sample;
+
+/// The columns of a time trace, in order: `yawlab simulate --csv`'s header.
+pub const TRACE_COLUMNS: [&str; 13] = [
+    "t_s",
+    "steer_deg",
+    "v_mps",
+    "r_radps",
+    "beta_deg",
+    "alpha_f_deg",
+    "alpha_r_deg",
+    "fy_f_n",
+    "fy_r_n",
+    "ay_g",
+    "x_m",
+    "y_m",
+    "psi_deg",
+];
+
+/// The name of the column the visualiser's export adds after [`TRACE_COLUMNS`]: `linear` or `nonlinear`.
+pub const MODEL_COLUMN: &str = "model";
+
+/// One sample as the values of [`TRACE_COLUMNS`] (Fy per axle).
+#[must_use]
+pub fn trace_row(s: &Sample) -> [f64; 13] {
+    [
+        s.t_s,
+        s.steer_rad.to_degrees(),
+        s.v_mps,
+        s.r_radps,
+        s.beta_rad.to_degrees(),
+        s.alpha_f_rad.to_degrees(),
+        s.alpha_r_rad.to_degrees(),
+        s.fy_front_axle_n,
+        s.fy_rear_axle_n,
+        s.ay_mps2 / GRAVITY_MPS2,
+        s.x_m,
+        s.y_m,
+        s.psi_rad.to_degrees(),
+    ]
+}
+
+/// CSV of several labelled traces in one table: the header [`TRACE_COLUMNS`] then [`MODEL_COLUMN`], then
+/// each trace's samples in the order given, every row ending in its trace's label. Numbers are written in
+/// full (shortest round-trip) precision, as `yawlab simulate --csv` writes them.
+#[must_use]
+pub fn labelled_traces_csv<'a, L, T>(traces: impl IntoIterator<Item = (L, T)>) -> String
+where
+    L: AsRef<str>,
+    T: IntoIterator<Item = &'a Sample>,
+{
+    let mut text = TRACE_COLUMNS.join(",");
+    text.push(',');
+    text.push_str(MODEL_COLUMN);
+    text.push('\n');
+    for (label, samples) in traces {
+        let label = label.as_ref();
+        for s in samples {
+            for v in trace_row(s) {
+                // Writing into a String cannot fail.
+                let _ = write!(text, "{v},");
+            }
+            text.push_str(label);
+            text.push('\n');
+        }
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labelled_csv_has_the_simulate_columns_then_the_model() {
+        let a = Sample { t_s: 0.5, r_radps: 0.25, steer_rad: 1f64.to_radians(), ..Sample::default() };
+        let b = Sample { t_s: 0.001, ay_mps2: GRAVITY_MPS2, ..Sample::default() };
+        let text = labelled_traces_csv([("linear", [a].iter()), ("nonlinear", [b].iter())]);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], format!("{},model", TRACE_COLUMNS.join(",")));
+        assert_eq!(lines.len(), 3);
+        let cells: Vec<&str> = lines[1].split(',').collect();
+        assert_eq!(cells.len(), 14);
+        assert_eq!((cells[0], cells[1], cells[3], cells[13]), ("0.5", "1", "0.25", "linear"));
+        let cells: Vec<&str> = lines[2].split(',').collect();
+        assert_eq!((cells[0], cells[9], cells[13]), ("0.001", "1", "nonlinear"));
+    }
+}
