@@ -2,8 +2,9 @@
 //! `#[cfg(all(target_arch = "wasm32", feature = "gui"))] mod web;`).
 //!
 //! Owns only the glue between the page and eframe: finding the canvas, choosing the wgpu backends,
-//! starting `eframe::WebRunner`, and reporting what the browser gave. It owns no app state and no UI
-//! (that is `ui::YawlabApp`), and builds nothing natively.
+//! starting `eframe::WebRunner` on [`crate::ui::YawlabApp::new_web`] (the simulation stepped in the frame
+//! callback), and reporting what the browser gave and what the app shows. It owns no app state and no UI,
+//! and builds nothing natively.
 //!
 //! `index.html` loads the wasm-bindgen output and does
 //! `await new WebHandle().start("yawlab_canvas", backend)`, where `backend` is `null`/`"auto"`
@@ -11,7 +12,11 @@
 //!
 //! Besides starting eframe, it publishes what the page's tests read, as attributes of the canvas:
 //! - `data-wgpu-backend`, `data-wgpu-adapter`: what wgpu really got (from the adapter's `get_info()`),
-//! - `data-first-frame-ms`: `performance.now()` just after the first frame was painted.
+//! - `data-first-frame-ms`: `performance.now()` just after the first frame was painted,
+//! - `data-app-state`: JSON of [`crate::ui::probe::ProbeState`] (time, speed, preset, the stability
+//!   verdict, the backend line the UI shows, the last file message), after every frame it changed,
+//! - `data-widget-rects`: JSON of the named widgets' rects, `{"speed": [x, y, w, h], ...}` in egui points
+//!   from the canvas' top left (CSS pixels at zoom 1), after every frame they moved.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -35,18 +40,12 @@ impl WebHandle {
     pub fn new() -> Self {
         // A second WebHandle would find the logger set already; that is fine.
         let _ = eframe::WebLogger::init(log::LevelFilter::Info);
-        Self {
-            runner: eframe::WebRunner::new(),
-        }
+        Self { runner: eframe::WebRunner::new() }
     }
 
     /// Starts the app on the canvas `canvas_id` (default `yawlab_canvas`).
     /// `backend`: `None`/`"auto"`, `"webgpu"` or `"webgl"`.
-    pub async fn start(
-        &self,
-        canvas_id: Option<String>,
-        backend: Option<String>,
-    ) -> Result<(), JsValue> {
+    pub async fn start(&self, canvas_id: Option<String>, backend: Option<String>) -> Result<(), JsValue> {
         let canvas_id = canvas_id.unwrap_or_else(|| CANVAS_ID.to_owned());
         let canvas = find_canvas(&canvas_id)?;
 
@@ -56,9 +55,7 @@ impl WebHandle {
             Some("webgpu") => Some(wgpu::Backends::BROWSER_WEBGPU),
             Some("webgl" | "gl") => Some(wgpu::Backends::GL),
             Some(other) => {
-                return Err(JsValue::from_str(&format!(
-                    "unknown backend {other:?}: use auto, webgpu or webgl"
-                )));
+                return Err(JsValue::from_str(&format!("unknown backend {other:?}: use auto, webgpu or webgl")));
             }
         };
         if let (Some(backends), egui_wgpu::WgpuSetup::CreateNew(create_new)) =
@@ -76,9 +73,7 @@ impl WebHandle {
                 Box::new(move |cc| {
                     publish_adapter(&marked_canvas, cc);
                     mark_first_frame(cc, id_for_marker);
-                    // ==== THE REAL APP: swap these two lines once `crate::ui::YawlabApp` exists. ====
-                    // Ok(Box::new(crate::ui::YawlabApp::new(cc)))
-                    Ok(Box::new(PlaceholderApp::new(cc)))
+                    Ok(Box::new(PublishingApp::new(crate::ui::YawlabApp::new_web(cc), marked_canvas)))
                 }),
             )
             .await
@@ -101,9 +96,8 @@ impl WebHandle {
 }
 
 fn find_canvas(id: &str) -> Result<web_sys::HtmlCanvasElement, JsValue> {
-    let document = web_sys::window()
-        .and_then(|w| w.document())
-        .ok_or_else(|| JsValue::from_str("no window.document"))?;
+    let document =
+        web_sys::window().and_then(|w| w.document()).ok_or_else(|| JsValue::from_str("no window.document"))?;
     document
         .get_element_by_id(id)
         .ok_or_else(|| JsValue::from_str(&format!("no element with id {id:?}")))?
@@ -118,17 +112,10 @@ fn publish_adapter(canvas: &web_sys::HtmlCanvasElement, cc: &eframe::CreationCon
             let info = rs.adapter.get_info();
             // On WebGPU wgpu only learns the browser's GPUAdapterInfo.description (empty for
             // Chrome's SwiftShader) and whether it is a fallback adapter (device_type Cpu).
-            let name = if info.name.is_empty() {
-                "(no description from the browser)"
-            } else {
-                info.name.as_str()
-            };
+            let name = if info.name.is_empty() { "(no description from the browser)" } else { info.name.as_str() };
             (
                 format!("{:?}", info.backend),
-                format!(
-                    "{name} | {:?} | {} {}",
-                    info.device_type, info.driver, info.driver_info
-                ),
+                format!("{name} | {:?} | {} {}", info.device_type, info.driver, info.driver_info),
             )
         }
         None => ("none".to_owned(), String::new()),
@@ -159,50 +146,51 @@ fn mark_first_frame(cc: &eframe::CreationContext<'_>, canvas_id: String) {
                 }
             });
             if let Some(window) = web_sys::window() {
-                let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(
-                    stamp.unchecked_ref(),
-                    0,
-                );
+                let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(stamp.unchecked_ref(), 0);
             }
         }),
     );
 }
 
-/// Stands in for `crate::ui::YawlabApp` until it exists: a label, a button, and the adapter line,
-/// which the real app can show the same way (`cc.wgpu_render_state` at construction, or
-/// `frame.wgpu_render_state()` later).
-struct PlaceholderApp {
-    adapter: String,
-    clicks: u32,
+/// The app, and after each of its frames what it showed, written onto the canvas for the page's tests
+/// (only when it changed, so a still frame costs a string comparison).
+struct PublishingApp {
+    app: crate::ui::YawlabApp,
+    canvas: web_sys::HtmlCanvasElement,
+    state_json: String,
+    rects_json: String,
 }
 
-impl PlaceholderApp {
-    fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let adapter = cc.wgpu_render_state.as_ref().map_or_else(
-            || "no wgpu render state".to_owned(),
-            |rs| {
-                let info = rs.adapter.get_info();
-                format!(
-                    "{:?} - {} ({:?})",
-                    info.backend, info.name, info.device_type
-                )
-            },
-        );
-        Self { adapter, clicks: 0 }
+impl PublishingApp {
+    fn new(app: crate::ui::YawlabApp, canvas: web_sys::HtmlCanvasElement) -> Self {
+        Self { app, canvas, state_json: String::new(), rects_json: String::new() }
+    }
+
+    fn publish(&mut self) {
+        let probe = self.app.probe();
+        for (attribute, json, last) in [
+            ("data-app-state", serde_json::to_string(&probe.state), &mut self.state_json),
+            ("data-widget-rects", serde_json::to_string(&probe.widgets), &mut self.rects_json),
+        ] {
+            match json {
+                Ok(json) if json != *last => {
+                    let _ = self.canvas.set_attribute(attribute, &json);
+                    *last = json;
+                }
+                Ok(_) => {}
+                Err(e) => log::warn!("{attribute} not published: {e}"),
+            }
+        }
     }
 }
 
-impl eframe::App for PlaceholderApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        egui::CentralPanel::default().show(ui, |ui| {
-            ui.heading("yawlab (web placeholder)");
-            ui.label(format!("wgpu adapter: {}", self.adapter));
-            if ui
-                .button(format!("clicked {} times", self.clicks))
-                .clicked()
-            {
-                self.clicks += 1;
-            }
-        });
+impl eframe::App for PublishingApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.app.ui(ui, frame);
+        self.publish();
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        self.app.clear_color(visuals)
     }
 }

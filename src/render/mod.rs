@@ -2,10 +2,10 @@
 //! off-screen target that reads pixels back and writes PNGs, and headless device creation.
 //!
 //! What lives here:
-//! - [`gpu`]: a wgpu device without a window or display, on the software adapter (Mesa lavapipe or
-//!   llvmpipe) when there is one.
-//! - [`offscreen`]: render into a texture, read it back as tightly packed RGBA8, write a PNG; and
-//!   render a whole egui frame off-screen, paint callbacks included.
+//! - `gpu` (native only): a wgpu device without a window or display, on the software adapter (Mesa
+//!   lavapipe or llvmpipe) when there is one.
+//! - [`offscreen`]: render into a texture, read it back as tightly packed RGBA8, encode a PNG (and,
+//!   natively, write it); and render a whole egui frame off-screen, paint callbacks included.
 //! - [`solid`]: the one pipeline of the top-down view, flat-coloured triangles in world metres
 //!   (`shaders/solid.wgsl`).
 //! - [`top_down`]: the top-down scene the UI fills each frame, its camera, the CPU tessellation of
@@ -14,6 +14,7 @@
 //! What does not: no simulation, no model maths, no egui widgets (the UI owns those and hands us
 //! plain numbers). Colours given to this module are sRGB ("gamma") RGBA, not premultiplied.
 
+#[cfg(not(target_arch = "wasm32"))]
 pub mod gpu;
 pub mod offscreen;
 pub mod solid;

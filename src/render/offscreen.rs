@@ -9,7 +9,6 @@
 //! Not here: the window path (eframe owns it) and image comparison (tests own it).
 
 use std::io::Write;
-use std::path::Path;
 
 use super::RenderError;
 
@@ -56,11 +55,23 @@ impl RgbaImage {
         Ok(())
     }
 
-    /// Writes the image as a PNG file at `path`, creating or truncating it.
+    /// The image encoded as an 8-bit RGBA PNG.
+    ///
+    /// # Errors
+    /// [`RenderError::Png`] if encoding fails.
+    pub fn to_png(&self) -> Result<Vec<u8>, RenderError> {
+        let mut bytes = Vec::new();
+        self.write_png_to(&mut bytes)?;
+        Ok(bytes)
+    }
+
+    /// Writes the image as a PNG file at `path`, creating or truncating it. Native only (the browser
+    /// build has no files; `ui::files` downloads [`Self::to_png`] there).
     ///
     /// # Errors
     /// [`RenderError::Io`] if the file cannot be created, [`RenderError::Png`] if encoding fails.
-    pub fn write_png(&self, path: &Path) -> Result<(), RenderError> {
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn write_png(&self, path: &std::path::Path) -> Result<(), RenderError> {
         let io_error = |reason| RenderError::Io { path: path.to_path_buf(), reason };
         let file = std::fs::File::create(path).map_err(io_error)?;
         let mut buffered = std::io::BufWriter::new(file);

@@ -94,8 +94,10 @@ impl Backend {
     /// `now_s` is the caller's: the status' time is the first model's, which stops when that model
     /// diverges while the other runs on.
     pub fn run_to(&mut self, now_s: f64, t_s: f64) {
-        let Self::Local(local) = self else {
-            return;
+        let local = match self {
+            #[cfg(not(target_arch = "wasm32"))]
+            Self::Thread(_) => return,
+            Self::Local(local) => local,
         };
         let status = local.run.status();
         if !(t_s.is_finite() && now_s.is_finite()) || t_s <= now_s {
