@@ -157,6 +157,7 @@ pub fn run(args: &GuiArgs) -> anyhow::Result<()> {
     } else {
         let settings = Settings { params, ..Settings::default() };
         let preset = args.vehicle.preset.clone();
+        let file = args.vehicle.vehicle.clone();
         eframe::run_native(
             "yawlab",
             options,
@@ -164,6 +165,10 @@ pub fn run(args: &GuiArgs) -> anyhow::Result<()> {
                 let mut app = YawlabApp::with_settings(cc, settings)?;
                 if let Some(name) = &preset {
                     app.set_preset_label(name);
+                }
+                if let Some(path) = &file {
+                    app.set_preset_label(&format!("(file) {path}"));
+                    app.set_vehicle_path(path);
                 }
                 Ok(Box::new(app))
             }),
@@ -240,8 +245,9 @@ pub fn screenshot(args: &ScreenshotArgs) -> anyhow::Result<()> {
     let mut app = YawlabApp::deterministic(settings)?;
     if let Some(name) = &args.vehicle.preset {
         app.set_preset_label(name);
-    } else if args.vehicle.vehicle.is_some() {
-        app.set_preset_label("(file)");
+    } else if let Some(path) = &args.vehicle.vehicle {
+        app.set_preset_label(&format!("(file) {path}"));
+        app.set_vehicle_path(path);
     }
     app.set_tab(match args.tab {
         TabArg::Time => PlotTab::Time,

@@ -4,13 +4,15 @@
 //! simulation in the frame it moves; a new input kind, model choice or preset restarts the manoeuvre.
 //!
 //! The app computes no physics: samples come from the live run, figures from `analysis` (cached by
-//! parameters in [`FiguresCache`]), cones from `sim::slalom_cones`.
+//! parameters in [`FiguresCache`]), cones from `sim::slalom_cones`. Files (screenshots, the run's CSV, the
+//! vehicle's TOML) go through [`Files`], which writes them natively and makes them downloads in the browser.
 
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
 use egui::{Color32, Key, RichText, Slider, Ui};
 
+use crate::export::labelled_traces_csv;
 use crate::model::{Model, ModelKind, ParamError, VehicleParams};
 use crate::render::top_down::TopDownResources;
 use crate::sim::live::{Command, LiveRun, LiveStatus, ModelChoice, TIME_SCALE_RANGE};
@@ -20,9 +22,11 @@ use super::backend::{Backend, SimEvent};
 use super::cones::ConeCache;
 use super::controls::{input_ui, models_ui, vehicle_ui};
 use super::figures::FiguresCache;
+use super::files::{FileKind, Files};
 use super::history::History;
 use super::plots::{PlotState, Series, bode_ui, pole_zero_ui, time_plots_ui};
-use super::readouts::readouts_ui;
+use super::probe::{FileNote, Probe, ProbeState, mark, take_marks};
+use super::readouts::{readouts_ui, stability_text};
 use super::settings::{InputKind, InputSettings, Settings};
 use super::view::{CarInput, Overlay, ViewState, model_label, top_down_ui, view_options_ui};
 
@@ -61,20 +65,37 @@ struct Sent {
     paused: bool,
 }
 
-/// Screenshots of the window: requested from eframe, delivered through a channel, written as PNG.
+/// Screenshots of the window: requested from eframe, delivered through a channel (a frame or more later),
+/// then saved as PNG through [`Files`].
 #[derive(Debug)]
 struct Screenshots {
     sender: Sender<Arc<egui::ColorImage>>,
     receiver: Receiver<Arc<egui::ColorImage>>,
-    message: Option<(String, bool)>,
-    dir: std::path::PathBuf,
 }
 
 impl Default for Screenshots {
     fn default() -> Self {
         let (sender, receiver) = channel();
-        Self { sender, receiver, message: None, dir: std::path::PathBuf::from("screenshots") }
+        Self { sender, receiver }
     }
+}
+
+/// The model names the CSV export writes in its `model` column (the CLI's `--model` values).
+fn csv_model_name(kind: ModelKind) -> &'static str {
+    match kind {
+        ModelKind::Linear => "linear",
+        ModelKind::Nonlinear => "nonlinear",
+    }
+}
+
+/// One line naming the wgpu backend and adapter, as the side panel shows it, e.g.
+/// `wgpu: Vulkan · llvmpipe (LLVM 15.0.6, 256 bits) · Cpu` or `wgpu: BrowserWebGpu · (no adapter name) · Cpu`.
+#[must_use]
+pub fn adapter_line(info: &wgpu::AdapterInfo) -> String {
+    // In the browser WebGPU only tells wgpu the adapter's description, which Chrome leaves empty for
+    // SwiftShader; whether it is a fallback (software) adapter shows as device type Cpu.
+    let name = if info.name.trim().is_empty() { "(no adapter name)" } else { info.name.trim() };
+    format!("wgpu: {:?} · {name} · {:?}", info.backend, info.device_type)
 }
 
 /// The visualiser.
@@ -102,6 +123,18 @@ pub struct YawlabApp {
     refused: Option<String>,
     preset_error: Option<String>,
     screenshots: Screenshots,
+    files: Files,
+    /// The last file action's outcome, shown in the toolbar.
+    file_note: Option<FileNote>,
+    /// The vehicle file path typed into the side panel (native).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+    vehicle_path: String,
+    /// Why the last vehicle file could not be used.
+    vehicle_error: Option<String>,
+    /// The backend and adapter line ([`adapter_line`]), once known.
+    adapter: Option<String>,
+    /// What the last frame showed, for test harnesses.
+    probe: Probe,
     styled: bool,
     #[cfg(not(target_arch = "wasm32"))]
     stats: Option<super::stats::FrameStats>,
@@ -120,28 +153,57 @@ impl YawlabApp {
         }
     }
 
+    /// The browser's app: as [`Self::new`], with the simulation stepped inside the frame callback from the
+    /// page's elapsed time (there are no threads in the page). Builds natively too, for comparison.
+    #[must_use]
+    pub fn new_web(cc: &eframe::CreationContext<'_>) -> Self {
+        match Self::with_frame_clock(Settings::default()) {
+            Ok(app) => app.attach(cc),
+            // As in `new`: a constant, validated by the tests.
+            Err(e) => panic!("the thesis sedan must validate: {e}"),
+        }
+    }
+
+    /// Registers the top-down view's resources with eframe's renderer, styles the context and learns the
+    /// adapter.
+    fn attach(mut self, cc: &eframe::CreationContext<'_>) -> Self {
+        if let Some(render_state) = &cc.wgpu_render_state {
+            TopDownResources::register_with_eframe(render_state);
+            self.adapter = Some(adapter_line(&render_state.adapter.get_info()));
+        } else {
+            log::error!("eframe has no wgpu render state: the top-down view will stay empty");
+        }
+        setup_style(&cc.egui_ctx);
+        self
+    }
+
     /// As [`Self::new`] with the given settings.
     ///
     /// # Errors
     /// If the vehicle does not validate or a chosen model cannot be built for it.
     pub fn with_settings(cc: &eframe::CreationContext<'_>, settings: Settings) -> Result<Self, ParamError> {
         let run = live_run(&settings)?;
-        if let Some(render_state) = &cc.wgpu_render_state {
-            TopDownResources::register_with_eframe(render_state);
-        } else {
-            log::error!("eframe has no wgpu render state: the top-down view will stay empty");
-        }
-        setup_style(&cc.egui_ctx);
         #[cfg(not(target_arch = "wasm32"))]
         {
             let ctx = cc.egui_ctx.clone();
             match crate::sim::thread::SimThread::spawn(run.clone(), move || ctx.request_repaint()) {
                 Ok(thread) => {
-                    return Ok(Self::from_parts(settings, Backend::Thread(thread), Clock::Wall { last_s: None }));
+                    let app = Self::from_parts(settings, Backend::Thread(thread), Clock::Wall { last_s: None });
+                    return Ok(app.attach(cc));
                 }
                 Err(e) => log::error!("could not start the simulation thread ({e}); stepping it in the frame instead"),
             }
         }
+        Ok(Self::from_parts(settings, Backend::local(run), Clock::Wall { last_s: None }).attach(cc))
+    }
+
+    /// An app whose simulation is stepped in its frames, from the frames' time (`egui::InputState::time`),
+    /// as the browser runs it; no thread, no eframe. For tests that drive frames themselves.
+    ///
+    /// # Errors
+    /// If the vehicle does not validate or a chosen model cannot be built for it.
+    pub fn with_frame_clock(settings: Settings) -> Result<Self, ParamError> {
+        let run = live_run(&settings)?;
         Ok(Self::from_parts(settings, Backend::local(run), Clock::Wall { last_s: None }))
     }
 
@@ -184,6 +246,12 @@ impl YawlabApp {
             refused: None,
             preset_error: None,
             screenshots: Screenshots::default(),
+            files: Files::default(),
+            file_note: None,
+            vehicle_path: String::new(),
+            vehicle_error: None,
+            adapter: None,
+            probe: Probe::default(),
             styled: false,
             #[cfg(not(target_arch = "wasm32"))]
             stats: super::stats::FrameStats::from_env("yawlab"),
@@ -237,15 +305,68 @@ impl YawlabApp {
     }
 
     /// Where the screenshot button and F12 write (default `screenshots/`, relative to the working
-    /// directory).
+    /// directory). Native only: the browser downloads.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn set_screenshot_dir(&mut self, dir: impl Into<std::path::PathBuf>) {
-        self.screenshots.dir = dir.into();
+        self.files.set_screenshot_dir(dir.into());
     }
 
-    /// The last screenshot's outcome as shown in the toolbar: the message, and whether it was saved.
+    /// Where the CSV and TOML exports go (default `exports/`, relative to the working directory). Native
+    /// only: the browser downloads.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn set_export_dir(&mut self, dir: impl Into<std::path::PathBuf>) {
+        self.files.set_export_dir(dir.into());
+    }
+
+    /// The vehicle file path shown in the side panel's path field (e.g. from `--vehicle`).
+    pub fn set_vehicle_path(&mut self, path: &str) {
+        path.clone_into(&mut self.vehicle_path);
+    }
+
+    /// The last file action's outcome as shown in the toolbar: the message, and whether it succeeded.
     #[must_use]
-    pub fn screenshot_message(&self) -> Option<&(String, bool)> {
-        self.screenshots.message.as_ref()
+    pub fn file_note(&self) -> Option<&FileNote> {
+        self.file_note.as_ref()
+    }
+
+    /// Why the last vehicle file could not be used, as shown (file, line and reason).
+    #[must_use]
+    pub fn vehicle_error(&self) -> Option<&str> {
+        self.vehicle_error.as_deref()
+    }
+
+    /// Shows `info` as the backend and adapter line (eframe's adapter is learnt by itself; the off-screen
+    /// renderer says which it used).
+    pub fn set_adapter_info(&mut self, info: &wgpu::AdapterInfo) {
+        self.adapter = Some(adapter_line(info));
+    }
+
+    /// The backend and adapter line shown in the side panel, once known.
+    #[must_use]
+    pub fn adapter(&self) -> Option<&str> {
+        self.adapter.as_deref()
+    }
+
+    /// What the last frame showed, and where its named widgets were (see [`super::probe`]).
+    #[must_use]
+    pub fn probe(&self) -> &Probe {
+        &self.probe
+    }
+
+    /// The run's history, both models when both run, as CSV: `yawlab simulate --csv`'s columns plus
+    /// `model` (`linear`, `nonlinear`), rows grouped by model in time order. The last 20 s are kept.
+    #[must_use]
+    pub fn history_csv(&self) -> String {
+        let kinds = self.sent.models.kinds();
+        labelled_traces_csv(kinds.iter().map(|&k| (csv_model_name(k), self.history(k).iter())))
+    }
+
+    /// Opens the vehicle file at `path` (native), as the side panel's open button does. The vehicle is
+    /// taken in the next frame.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn open_vehicle_path(&mut self, path: &str) {
+        self.set_vehicle_path(path);
+        self.files.open_path(path);
     }
 
     /// Shows a plot tab.
@@ -362,6 +483,7 @@ impl YawlabApp {
             self.styled = true;
         }
         self.save_screenshots();
+        self.take_opened_files();
         if ctx.input(|i| i.key_pressed(Key::F12)) {
             self.request_screenshot(&ctx);
         }
@@ -385,6 +507,7 @@ impl YawlabApp {
             ui,
             |ui| {
                 self.plots_ui(ui);
+                mark(ui, "plots", ui.min_rect());
             },
         );
         let central = egui::Frame::central_panel(ui.style()).inner_margin(4.0).fill(Color32::TRANSPARENT);
@@ -410,15 +533,83 @@ impl YawlabApp {
         if let Some(stats) = &mut self.stats {
             stats.sim_time(time_s, self.status.time_scale, running);
         }
+        self.update_probe(&ctx);
+    }
+
+    /// Records what this frame showed ([`Self::probe`]).
+    fn update_probe(&mut self, ctx: &egui::Context) {
+        let figures = self.figures.get(&self.settings.params);
+        let (verdict, stable) = figures.map_or_else(
+            || ("the vehicle does not validate".to_owned(), None),
+            |f| {
+                let (text, stable) = stability_text(f);
+                (text, Some(stable))
+            },
+        );
+        let models = match self.sent.models {
+            ModelChoice::Linear => "linear",
+            ModelChoice::Nonlinear => "nonlinear",
+            ModelChoice::Both => "both",
+        };
+        self.probe = Probe {
+            state: ProbeState {
+                t_s: self.time_s(),
+                paused: self.status.paused,
+                speed_kmh: crate::model::mps_to_kmh(self.settings.params.speed_mps),
+                preset: self.preset_choice.clone(),
+                models: models.to_owned(),
+                stable,
+                verdict,
+                linear_diverged: self.status.linear_divergence.is_some(),
+                nonlinear_diverged: self.status.nonlinear_divergence.is_some(),
+                adapter: self.adapter.clone().unwrap_or_default(),
+                file: self.file_note.clone(),
+                vehicle_error: self.vehicle_error.clone(),
+                pixels_per_point: ctx.pixels_per_point(),
+            },
+            widgets: take_marks(ctx),
+        };
+    }
+
+    /// Takes the vehicle files opened since the last frame: a vehicle that parses and validates replaces
+    /// the sliders' one (all of it, speed included) and the run restarts; otherwise the side panel says
+    /// why, with the file and line.
+    fn take_opened_files(&mut self) {
+        for opened in self.files.take_opened() {
+            let result = opened.map_err(|e| e.to_string()).and_then(|f| {
+                VehicleParams::from_toml_str(&f.text, &f.name).map(|p| (f.name, p)).map_err(|e| e.to_string())
+            });
+            match result {
+                Ok((name, params)) => {
+                    self.settings.params = params;
+                    self.preset_choice = format!("(file) {name}");
+                    self.reset_pending = true;
+                    self.vehicle_error = None;
+                    self.preset_error = None;
+                    self.file_note = Some(FileNote { text: format!("opened {name}"), ok: true });
+                }
+                Err(why) => {
+                    self.file_note = Some(FileNote { text: format!("vehicle not opened: {why}"), ok: false });
+                    self.vehicle_error = Some(why);
+                }
+            }
+        }
     }
 
     fn side_panel_ui(&mut self, ui: &mut Ui) {
         ui.add_space(4.0);
         ui.heading("yawlab").on_hover_text("The 2-DOF bicycle model of a car, after Kiefer (1996).");
+        if let Some(line) = &self.adapter {
+            let response = ui
+                .add(egui::Label::new(RichText::new(line).small().weak()).truncate())
+                .on_hover_text(format!("What draws this window: {line}"));
+            mark(ui, "adapter", response.rect);
+        }
         egui::CollapsingHeader::new("vehicle").default_open(true).show(ui, |ui| {
             let requests = vehicle_ui(ui, &mut self.settings, &mut self.preset_choice);
             if requests.loaded_preset.is_some() {
                 self.reset_pending = requests.error.is_none();
+                self.vehicle_error = None;
             }
             if requests.loaded_preset.is_some() || requests.error.is_some() {
                 self.preset_error = requests.error;
@@ -426,6 +617,7 @@ impl YawlabApp {
             if let Some(e) = &self.preset_error {
                 ui.colored_label(Color32::from_rgb(200, 0, 0), e);
             }
+            self.vehicle_file_ui(ui);
         });
         egui::CollapsingHeader::new("manoeuvre").default_open(true).show(ui, |ui| {
             let speed = self.settings.params.speed_mps;
@@ -447,6 +639,63 @@ impl YawlabApp {
                     ui.colored_label(Color32::from_rgb(200, 0, 0), "the vehicle does not validate");
                 }
             }
+            mark(ui, "readouts", ui.min_rect());
+        });
+    }
+
+    /// Save the vehicle as TOML; open one (a typed path natively, the browser's file chooser on the web).
+    fn vehicle_file_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            let save = ui.button("save TOML").on_hover_text(if cfg!(target_arch = "wasm32") {
+                "Download the vehicle on the sliders as a TOML file (speed included)."
+            } else {
+                "Write the vehicle on the sliders to exports/vehicle-<n>.toml (speed included)."
+            });
+            mark(ui, "save_vehicle", save.rect);
+            if save.clicked() {
+                let text = self.settings.params.to_toml_string();
+                self.save_file(FileKind::VehicleToml, text.as_bytes());
+            }
+            #[cfg(target_arch = "wasm32")]
+            {
+                let open = ui
+                    .button("open TOML…")
+                    .on_hover_text("Open a vehicle TOML file (see assets/vehicles/); it replaces every value, speed included, and the run restarts.");
+                mark(ui, "open_vehicle", open.rect);
+                if open.clicked()
+                    && let Err(e) = self.files.choose_vehicle(ui.ctx())
+                {
+                    self.file_note = Some(FileNote { text: format!("cannot open a file: {e}"), ok: false });
+                }
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            {
+                let field = ui.add(
+                    egui::TextEdit::singleline(&mut self.vehicle_path)
+                        .hint_text("vehicle.toml")
+                        .desired_width(110.0),
+                );
+                field.clone().on_hover_text("Path of a vehicle TOML file, relative to where yawlab was started.");
+                let entered = field.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter));
+                let open = ui
+                    .button("open")
+                    .on_hover_text("Open the vehicle TOML file at the path; it replaces every value, speed included, and the run restarts.");
+                mark(ui, "open_vehicle", open.rect);
+                if open.clicked() || entered {
+                    self.files.open_path(&self.vehicle_path);
+                }
+            }
+        });
+        if let Some(e) = &self.vehicle_error {
+            ui.colored_label(Color32::from_rgb(200, 0, 0), e);
+        }
+    }
+
+    /// Saves `bytes` as a file of `kind` and notes the outcome for the toolbar.
+    fn save_file(&mut self, kind: FileKind, bytes: &[u8]) {
+        self.file_note = Some(match self.files.save(kind, bytes) {
+            Ok(place) => FileNote { text: format!("saved {place}"), ok: true },
+            Err(e) => FileNote { text: format!("not saved: {e}"), ok: false },
         });
     }
 
@@ -487,7 +736,14 @@ impl YawlabApp {
             ui.separator();
             models_ui(ui, &mut self.settings.models);
             ui.separator();
-            if ui.button("screenshot").on_hover_text("Save a PNG of the window in screenshots/ (F12).").clicked() {
+            let shot_help = if cfg!(target_arch = "wasm32") {
+                "Download a PNG of the page's canvas (F12)."
+            } else {
+                "Save a PNG of the window in screenshots/ (F12)."
+            };
+            let shot = ui.button("screenshot").on_hover_text(shot_help);
+            mark(ui, "screenshot", shot.rect);
+            if shot.clicked() {
                 self.request_screenshot(ui.ctx());
             }
         });
@@ -504,9 +760,27 @@ impl YawlabApp {
         if let Some(why) = &self.refused {
             ui.colored_label(Color32::from_rgb(200, 0, 0), format!("refused: {why}"));
         }
-        if let Some((message, ok)) = &self.screenshots.message {
-            let colour = if *ok { Color32::from_rgb(0, 110, 40) } else { Color32::from_rgb(200, 0, 0) };
-            ui.colored_label(colour, message);
+        if let Some(note) = &self.file_note {
+            let colour = if note.ok { Color32::from_rgb(0, 110, 40) } else { Color32::from_rgb(200, 0, 0) };
+            ui.colored_label(colour, &note.text);
+        }
+    }
+
+    /// The CSV button: the run's history as `yawlab simulate --csv` writes a run, plus the model.
+    fn export_csv_ui(&mut self, ui: &mut Ui) {
+        let place = if cfg!(target_arch = "wasm32") {
+            "Download the run's last 20 s as CSV"
+        } else {
+            "Write the run's last 20 s to exports/yawlab-run-<n>.csv"
+        };
+        let csv = ui.button("CSV").on_hover_text(format!(
+            "{place}, both models when both run: the columns of `yawlab simulate --csv` (t_s, steer_deg, v_mps, \
+             r_radps, beta_deg, alpha_f_deg, alpha_r_deg, fy_f_n, fy_r_n, ay_g, x_m, y_m, psi_deg), then model."
+        ));
+        mark(ui, "export_csv", csv.rect);
+        if csv.clicked() {
+            let text = self.history_csv();
+            self.save_file(FileKind::RunCsv, text.as_bytes());
         }
     }
 
@@ -518,6 +792,7 @@ impl YawlabApp {
                 .on_hover_text("Gain and phase of the linear model's transfer functions at the current speed.");
             ui.selectable_value(&mut self.tab, PlotTab::PoleZero, "poles & zeros")
                 .on_hover_text("Poles and zeros of the linear model at the current speed.");
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| self.export_csv_ui(ui));
         });
         ui.separator();
         match self.tab {
@@ -572,7 +847,8 @@ impl YawlabApp {
             models: runs.iter().map(|(k, _)| *k).collect(),
         };
         let params = self.sent.params.clone();
-        top_down_ui(ui, &mut self.view, &params, &cars, &cones, &overlay);
+        let rect = top_down_ui(ui, &mut self.view, &params, &cars, &cones, &overlay);
+        mark(ui, "view", rect);
     }
 
     fn request_screenshot(&mut self, ctx: &egui::Context) {
@@ -586,10 +862,10 @@ impl YawlabApp {
 
     fn save_screenshots(&mut self) {
         while let Ok(image) = self.screenshots.receiver.try_recv() {
-            self.screenshots.message = Some(match save_screenshot(&self.screenshots.dir, &image) {
-                Ok(path) => (format!("saved {path}"), true),
-                Err(e) => (format!("screenshot not saved: {e}"), false),
-            });
+            match screenshot_png(&image) {
+                Ok(png) => self.save_file(FileKind::Screenshot, &png),
+                Err(e) => self.file_note = Some(FileNote { text: format!("screenshot not saved: {e}"), ok: false }),
+            }
         }
     }
 }
@@ -617,26 +893,13 @@ fn live_run(settings: &Settings) -> Result<LiveRun, ParamError> {
     Ok(run)
 }
 
-/// Writes a window screenshot to `<dir>/yawlab-<n>.png` (the first free n) and returns the path.
-#[cfg(not(target_arch = "wasm32"))]
-fn save_screenshot(dir: &std::path::Path, image: &egui::ColorImage) -> Result<String, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let path = (1..100_000)
-        .map(|n| dir.join(format!("yawlab-{n}.png")))
-        .find(|p| !p.exists())
-        .ok_or_else(|| "screenshots/ is full".to_owned())?;
+/// A window screenshot as PNG bytes.
+fn screenshot_png(image: &egui::ColorImage) -> Result<Vec<u8>, crate::render::RenderError> {
     let [w, h] = image.size;
     let pixels = image.pixels.iter().flat_map(Color32::to_srgba_unmultiplied).collect();
     #[allow(clippy::cast_possible_truncation)]
     let rgba = crate::render::offscreen::RgbaImage { width: w as u32, height: h as u32, pixels };
-    rgba.write_png(&path).map_err(|e| e.to_string())?;
-    let shown = std::fs::canonicalize(&path).unwrap_or(path);
-    Ok(shown.display().to_string())
-}
-
-#[cfg(target_arch = "wasm32")]
-fn save_screenshot(_dir: &std::path::Path, _image: &egui::ColorImage) -> Result<String, String> {
-    Err("the browser build cannot write files".to_owned())
+    rgba.to_png()
 }
 
 /// The visualiser's look: light (the ground of the view is light), slightly larger text.
@@ -648,12 +911,16 @@ impl eframe::App for YawlabApp {
     fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
         #[cfg(not(target_arch = "wasm32"))]
         let start = std::time::Instant::now();
+        if self.adapter.is_none()
+            && let Some(render_state) = frame.wgpu_render_state()
+        {
+            self.adapter = Some(adapter_line(&render_state.adapter.get_info()));
+        }
         self.app_ui(ui);
         #[cfg(not(target_arch = "wasm32"))]
         if let Some(stats) = &mut self.stats {
             stats.frame(start.elapsed(), frame.info().cpu_usage);
         }
-        let _ = frame;
     }
 
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {

@@ -14,6 +14,7 @@ use crate::sim::live::ModelChoice;
 use crate::sim::slalom_frequency_hz;
 
 use super::format;
+use super::probe::mark;
 use super::settings::{InputKind, InputSettings, Settings, ranges};
 
 /// What the user asked for besides editing values.
@@ -49,15 +50,14 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
     ui.spacing_mut().slider_width = SLIDER_WIDTH;
     ui.horizontal(|ui| {
         let before = preset_choice.clone();
-        egui::ComboBox::from_label("preset")
-            .selected_text(preset_choice.as_str())
-            .show_ui(ui, |ui| {
-                for name in preset_names() {
-                    ui.selectable_value(preset_choice, name.to_owned(), name);
-                }
-            })
-            .response
-            .on_hover_text("Load a shipped vehicle (assets/vehicles/); the run restarts with it.");
+        let combo = egui::ComboBox::from_label("preset").selected_text(preset_choice.as_str()).show_ui(ui, |ui| {
+            for name in preset_names() {
+                let item = ui.selectable_value(preset_choice, name.to_owned(), name);
+                mark(ui, format!("preset:{name}"), item.rect);
+            }
+        });
+        mark(ui, "preset", combo.response.rect);
+        combo.response.on_hover_text("Load a shipped vehicle (assets/vehicles/); the run restarts with it.");
         if *preset_choice != before {
             requests.loaded_preset = Some(preset_choice.clone());
         }
@@ -82,7 +82,7 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
     }
 
     let p = &mut settings.params;
-    ui.add(
+    let speed = ui.add(
         Slider::from_get_set(range(ranges::SPEED_KMH), |v| {
             if let Some(kmh) = v {
                 p.speed_mps = kmh_to_mps(kmh);
@@ -93,8 +93,11 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
         .suffix(" km/h")
         .fixed_decimals(1)
         .clamping(SliderClamping::Edits),
-    )
-    .on_hover_text("Forward speed u, held constant (the 2-DOF model has no longitudinal dynamics).");
+    );
+    // The rail is the slider's first `slider_width` points; its value box and label follow.
+    let rail = egui::Rect::from_min_size(speed.rect.min, egui::vec2(ui.spacing().slider_width, speed.rect.height()));
+    mark(ui, "speed", rail);
+    speed.on_hover_text("Forward speed u, held constant (the 2-DOF model has no longitudinal dynamics).");
     stiffness_ui(ui, &mut p.front_cornering_stiffness_n_per_rad, "front Cα", "front");
     stiffness_ui(ui, &mut p.rear_cornering_stiffness_n_per_rad, "rear Cα", "rear");
     ui.add(slider(&mut p.mass_kg, range(ranges::MASS_KG)).text("mass").suffix(" kg").fixed_decimals(0))

@@ -6,6 +6,10 @@
 //! - [`backend`]: the simulation behind one interface, on its thread or stepped by the UI.
 //! - [`settings`]: what the controls edit, and the slider ranges that keep the vehicle valid.
 //! - [`history`]: 20 s of samples per model in a ring, decimated per pixel column for the plots.
+//! - [`files`]: screenshots, the run's CSV and the vehicle's TOML: files natively, downloads and uploads in
+//!   the browser.
+//! - [`probe`]: what a frame showed and where its named widgets were, for test harnesses (the browser
+//!   build publishes it on the canvas).
 //! - `controls`, `readouts`, `plots`, `view`: the side panel, the figures, the plots, the top-down view.
 //! - [`offscreen`] (native): the same UI rendered off-screen, for `yawlab screenshot` and tests.
 //! - `stats` (native): the `YAWLAB_STATS=1` line on stderr.
@@ -15,16 +19,18 @@ pub mod backend;
 mod cones;
 mod controls;
 pub mod figures;
+pub mod files;
 pub mod format;
 pub mod history;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 pub mod plots;
+pub mod probe;
 pub mod readouts;
 pub mod settings;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod stats;
 pub mod view;
 
-pub use app::{Clock, PlotTab, YawlabApp};
+pub use app::{Clock, PlotTab, YawlabApp, adapter_line};
 pub use settings::{InputKind, InputSettings, Settings};

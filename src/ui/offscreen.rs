@@ -1,7 +1,8 @@
 //! The visualiser rendered off-screen with no window or display: the same [`YawlabApp::app_ui`] the
 //! window runs, into a texture on the headless (software) adapter, with the top-down view's resources
 //! registered into a bare egui_wgpu renderer. Frame times are fixed (1/60 s apart) and the app's
-//! simulation only moves when told, so the same app state gives the same picture.
+//! simulation only moves when told, so the same app state gives the same picture (the side panel names
+//! the adapter it was rendered on).
 //!
 //! Used by `yawlab screenshot` and the tests.
 
@@ -31,6 +32,7 @@ pub fn render_app(
 ) -> Result<RgbaImage, RenderError> {
     let (device, queue, info) = headless_device()?;
     log::info!("screenshot on {}", crate::render::gpu::describe_adapter(&info));
+    app.set_adapter_info(&info);
     let target = OffscreenTarget::new(&device, width, height)?;
     let mut renderer = egui_renderer(&device);
     TopDownResources::register(&mut renderer, &device, OFFSCREEN_FORMAT);

@@ -1,0 +1,88 @@
+//! What the app tells a test harness about itself after each frame, as plain data: the rectangles of a few
+//! named widgets (so a browser test can aim real mouse events at them) and a summary of what is shown
+//! (time, speed, preset, the stability verdict, the backend line, the last file message).
+//!
+//! Widgets are named where they are drawn, with [`mark`], into the frame's egui temporary data; the app
+//! collects the marks at the end of its frame ([`take_marks`]) and builds a [`Probe`]. The browser build
+//! writes it onto the canvas as JSON (`src/web.rs`); native tests read it directly. Nothing here changes
+//! what is drawn.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+/// A rectangle in egui points, from the top left of the app's area: `[x, y, width, height]`.
+pub type RectPt = [f32; 4];
+
+/// The named widget rectangles of one frame.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Marks(pub BTreeMap<String, RectPt>);
+
+fn marks_id() -> egui::Id {
+    egui::Id::unique("yawlab_probe_marks")
+}
+
+/// Records `rect` under `name` for this frame's [`Probe`]. A name marked twice keeps the last rect.
+pub fn mark(ui: &egui::Ui, name: impl Into<String>, rect: egui::Rect) {
+    let name = name.into();
+    ui.ctx().data_mut(|d| {
+        d.get_temp_mut_or_default::<Marks>(marks_id())
+            .0
+            .insert(name, [rect.left(), rect.top(), rect.width(), rect.height()]);
+    });
+}
+
+/// Takes the marks recorded since the last call (call once at the end of each frame).
+#[must_use]
+pub fn take_marks(ctx: &egui::Context) -> Marks {
+    ctx.data_mut(|d| d.remove_temp::<Marks>(marks_id())).unwrap_or_default()
+}
+
+/// A file action's outcome as the toolbar shows it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct FileNote {
+    /// The text shown.
+    pub text: String,
+    /// True for success (green), false for an error (red).
+    pub ok: bool,
+}
+
+/// The state the app shows, after a frame.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct ProbeState {
+    /// Simulated time of the run, s.
+    pub t_s: f64,
+    /// Whether the run is paused.
+    pub paused: bool,
+    /// Forward speed on the slider, km/h.
+    pub speed_kmh: f64,
+    /// The name in the preset picker (`(file) NAME` after opening a vehicle file).
+    pub preset: String,
+    /// Which models run: `linear`, `nonlinear` or `both`.
+    pub models: String,
+    /// Stable at the current speed (the linear model's poles); `None` when the vehicle does not validate.
+    pub stable: Option<bool>,
+    /// The stability line of the readouts, as shown.
+    pub verdict: String,
+    /// Whether the linear car has diverged and stopped.
+    pub linear_diverged: bool,
+    /// Whether the non-linear car has diverged and stopped.
+    pub nonlinear_diverged: bool,
+    /// The backend and adapter line, as shown (empty when the app was not told its adapter).
+    pub adapter: String,
+    /// The last file action's outcome.
+    pub file: Option<FileNote>,
+    /// Why the last vehicle file could not be used (file, line and reason), if it could not.
+    pub vehicle_error: Option<String>,
+    /// Physical pixels per egui point.
+    pub pixels_per_point: f32,
+}
+
+/// Everything published after a frame.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Probe {
+    /// What is shown.
+    pub state: ProbeState,
+    /// Where the named widgets are.
+    pub widgets: Marks,
+}
