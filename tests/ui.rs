@@ -333,7 +333,8 @@ fn f12_saves_a_png_of_the_window_and_says_where() {
     h.run();
     h.key_press(egui::Key::F12);
     h.run();
-    let (message, saved) = h.state().screenshot_message().cloned().expect("a screenshot message");
+    let note = h.state().file_note().cloned().expect("a screenshot message");
+    let (message, saved) = (note.text, note.ok);
     assert!(saved, "{message}");
     let path = dir.join("yawlab-1.png");
     assert!(message.contains(&path.display().to_string()), "{message}");
@@ -341,6 +342,76 @@ fn f12_saves_a_png_of_the_window_and_says_where() {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&path).unwrap()));
     let info = decoder.read_info().unwrap().info().clone();
     assert_eq!((info.width, info.height), (1280, 800));
+}
+
+#[test]
+fn the_file_buttons_export_csv_and_toml_and_open_a_vehicle_or_say_where_it_is_wrong() {
+    if !gpu_or_skip("the_file_buttons_export_csv_and_toml_and_open_a_vehicle_or_say_where_it_is_wrong") {
+        return;
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("yawlab-file-buttons");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut app = app_at(Settings::default(), 1.0);
+    app.set_export_dir(&dir);
+    let mut h = harness(app);
+    h.run();
+
+    // The run's history, both models: simulate's columns plus the model, 1001 samples each.
+    h.get_by_label("CSV").click();
+    h.run();
+    let csv = std::fs::read_to_string(dir.join("yawlab-run-1.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next().unwrap(), format!("{},model", yawlab::export::TRACE_COLUMNS.join(",")));
+    let models: Vec<&str> = lines.map(|l| l.rsplit(',').next().unwrap()).collect();
+    assert_eq!(models.iter().filter(|m| **m == "linear").count(), 1001);
+    assert_eq!(models.iter().filter(|m| **m == "nonlinear").count(), 1001);
+    assert!(h.query_by_label_contains("yawlab-run-1.csv").is_some(), "the toolbar says where");
+
+    // The vehicle as TOML reads back as the same vehicle.
+    h.get_by_label("save TOML").click();
+    h.run();
+    let toml = std::fs::read_to_string(dir.join("vehicle-1.toml")).unwrap();
+    let saved = yawlab::model::VehicleParams::from_toml_str(&toml, "vehicle-1.toml").unwrap();
+    let shown = h.state().settings().params.clone();
+    assert!((saved.speed_mps - shown.speed_mps).abs() < 1e-9);
+    assert_eq!(saved.with_speed_mps(shown.speed_mps), shown);
+
+    // A broken file, typed into the path field: the side panel names the file and the line.
+    let broken = dir.join("broken.toml");
+    std::fs::write(&broken, "mass_kg = 1500.0\nwheelbase_m = 2.5\nwheels = 4\n").unwrap();
+    h.get_by_role(egui::Role::TextInput).focus();
+    h.run();
+    h.event(egui::Event::Text(broken.display().to_string()));
+    h.run();
+    h.get_by_label("open").click();
+    h.run();
+    let error = h.state().vehicle_error().expect("an error is shown").to_owned();
+    assert!(error.starts_with(&format!("{}:3:", broken.display())), "{error}");
+    assert!(error.contains("wheels"), "{error}");
+    // In the side panel, under the path, and in the toolbar's file line.
+    assert_eq!(h.query_all_by_label_contains(&format!("{}:3:", broken.display())).count(), 2);
+    assert_eq!(h.state().settings().params, shown, "the vehicle is unchanged");
+
+    // A good file (Enter in the path field opens it too): every value is taken, speed included.
+    let good = dir.join("fast-oversteer.toml");
+    let wanted = preset("oversteer-sedan").unwrap().with_speed_mps(kmh_to_mps(120.0));
+    std::fs::write(&good, wanted.to_toml_string()).unwrap();
+    h.state_mut().set_vehicle_path("");
+    h.get_by_role(egui::Role::TextInput).focus();
+    h.run();
+    h.event(egui::Event::Text(good.display().to_string()));
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert!(h.state().vehicle_error().is_none());
+    let params = &h.state().settings().params;
+    assert!((params.speed_mps - wanted.speed_mps).abs() < 1e-9, "{} m/s", params.speed_mps);
+    assert_eq!(params.rear_cornering_stiffness_n_per_rad, wanted.rear_cornering_stiffness_n_per_rad);
+    assert!(h.query_by_label_contains("UNSTABLE").is_none(), "120 km/h is below the critical speed");
+    let preset_shown = &h.state().probe().state.preset;
+    assert_eq!(*preset_shown, format!("(file) {}", good.display()), "the preset picker names the file");
+    assert!(h.query_by_label_contains("opened ").is_some(), "the toolbar says so");
+    assert!(h.state().time_s() < 0.5, "the run restarted");
 }
 
 #[test]
