@@ -5,6 +5,7 @@
 #   scripts/web.sh build         build dist/: index.html + wasm-bindgen output (+ wasm-opt)
 #   scripts/web.sh serve [PORT]  serve dist/ on http://127.0.0.1:PORT/ (default 8080)
 #   scripts/web.sh test          build, then drive dist/ in headless Chromium (WebGPU and WebGL2 modes)
+#   scripts/web.sh clippy        cargo clippy of the library for wasm32 (-D warnings), with the same toolchain
 #
 # How the wasm is built: there is no wasm32 standard library for the machine's Rust and none can be
 # downloaded, so the image's nightly rebuilds std itself (-Zbuild-std). Its sysroot has no rust-src,
@@ -421,6 +422,19 @@ cmd_build() {
   say "versions: $(nightly_version); rust-src $SRC_PKG_VERSION; wasm-bindgen $WB_VERSION"
 }
 
+cmd_clippy() {
+  check_nightly
+  ensure_rust_src
+  compare_versions
+  phase "cargo clippy --lib for $TARGET (nightly, build-std, -D warnings)" clippy_wasm
+}
+
+clippy_wasm() {
+  say "cargo +$NIGHTLY clippy --lib --target $TARGET -Zbuild-std=std,panic_abort --locked -j $JOBS -- -D warnings"
+  (cd "$ROOT" && env -u RUSTFLAGS __CARGO_TESTS_ONLY_SRC_ROOT="$SRC_ROOT" cargo "+$NIGHTLY" clippy --lib \
+    --target "$TARGET" -Zbuild-std=std,panic_abort --locked -j "$JOBS" -- -D warnings)
+}
+
 cmd_toolchain() {
   check_nightly
   ensure_rust_src
@@ -461,6 +475,7 @@ case "${1:-}" in
   build) cmd_build ;;
   serve) shift; cmd_serve "$@" ;;
   test) cmd_test ;;
+  clippy) cmd_clippy ;;
   -h | --help | help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//' ;;
-  *) sed -n '3,7p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2 ;;
+  *) sed -n '3,8p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2 ;;
 esac

@@ -6,15 +6,26 @@
 // For each mode it serves DIST on 127.0.0.1 (an ephemeral port, from this process), starts Debian's
 // Chromium with a new empty profile and that mode's flags, loads index.html, waits for the app's first
 // frame and checks:
-//   - the page logged no console error and threw no uncaught exception, and no request failed,
-//   - the app started (index.html sets data-start-error on the canvas otherwise),
-//   - wgpu got the backend the mode is meant to give (src/web.rs writes data-wgpu-backend),
-//   - a screenshot of the canvas is not just the background colour.
+//   - the app started (index.html sets data-start-error on the canvas otherwise), and wgpu got the
+//     backend the mode is meant to give (src/web.rs writes data-wgpu-backend);
+//   - the UI says so: its backend line (published with the rest of what the app shows as
+//     data-app-state, and the named widgets' rects as data-widget-rects, after every frame) starts
+//     with "wgpu: <backend> ·";
+//   - after 3 s of simulated time, a screenshot of the canvas shows the car view (not just ground), the
+//     linear car's blue body at its centre of gravity, the non-linear car's orange body near its own, and
+//     both models' lines in the time plots;
+//   - a scripted interaction with real mouse events on the canvas at the published rects: pick
+//     oversteer-sedan in the preset combo, drag the speed slider to ~160 km/h; the app then says
+//     "UNSTABLE above the critical speed (143.3 km/h)" and the readout region turns from green to red;
+//   - the file buttons: CSV and vehicle TOML downloads (their names and contents), a broken TOML upload
+//     (refused, naming file and line) and a good one (taken, speed included) through the hidden file
+//     input, and the screenshot button's PNG download (the canvas' size);
+//   - the page logged no console error, threw no uncaught exception and no request failed.
 // With --runs N each mode is started N times (a new browser and profile each time) and the
 // first-frame times are summarised; the checks run on every start.
-// It prints what it saw, writes OUT/<mode>.png, OUT/<mode>-gpu.txt (chrome://gpu) and
-// OUT/report.json, and ends with
-// "N passed, N failed"; the exit code is 1 if any check failed.
+// It prints what it saw and the load-to-first-frame time per mode, writes OUT/<mode>*.png, the
+// downloads as OUT/<mode>-<name>, OUT/<mode>-gpu.txt (chrome://gpu) and OUT/report.json, and ends with
+// "web: N passed, N failed"; the exit code is 1 if any check failed.
 
 import { chromium } from "playwright-core";
 import http from "node:http";
@@ -160,37 +171,295 @@ function startServer(root) {
   });
 }
 
-// ---------------------------------------------------------------- pixel check
-// Decodes the PNG in the page (createImageBitmap) and compares every pixel with the most common one.
-async function analysePng(page, png) {
-  return page.evaluate(async (b64) => {
+// ---------------------------------------------------------------- pixel checks
+// The app's colours (src/render/top_down.rs and src/ui/readouts.rs), sRGB bytes.
+const COLOURS = {
+  linear: [51, 115, 217], // LINEAR_MODEL_COLOUR [0.20, 0.45, 0.85]
+  nonlinear: [237, 133, 33], // NONLINEAR_MODEL_COLOUR [0.93, 0.52, 0.13]
+  stableGreen: [0, 120, 40], // the readout's "stable at ..." line
+  unstableRed: [200, 0, 0], // the readout's "UNSTABLE ..." line
+};
+
+// Decodes the PNG in the page (createImageBitmap) and, for the whole image and each region
+// ({name: {rect: [x, y, w, h], colours: {name: [r, g, b, tolerance]}}}), counts the pixels that differ
+// from the region's most common colour and the pixels within tolerance (per channel) of each colour.
+async function analysePng(page, png, regions = {}) {
+  return page.evaluate(async ({ b64, regions }) => {
     const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
     const bmp = await createImageBitmap(new Blob([bytes], { type: "image/png" }));
     const c = new OffscreenCanvas(bmp.width, bmp.height);
     const g = c.getContext("2d");
     g.drawImage(bmp, 0, 0);
     const d = g.getImageData(0, 0, bmp.width, bmp.height).data;
-    const counts = new Map();
-    for (let i = 0; i < d.length; i += 4) {
-      const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
-      counts.set(k, (counts.get(k) ?? 0) + 1);
-    }
-    let bg = 0, bgCount = -1;
-    for (const [k, n] of counts) if (n > bgCount) { bg = k; bgCount = n; }
-    const [br, bgG, bb] = [bg >> 16, (bg >> 8) & 255, bg & 255];
-    let differing = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      if (Math.abs(d[i] - br) + Math.abs(d[i + 1] - bgG) + Math.abs(d[i + 2] - bb) > 24) differing++;
-    }
-    const total = d.length / 4;
-    return {
-      width: bmp.width, height: bmp.height,
-      background: "#" + bg.toString(16).padStart(6, "0"),
-      distinctColours: counts.size,
-      nonBackgroundPixels: differing,
-      nonBackgroundFraction: differing / total,
+    const measure = ([x0, y0, w, h], colours = {}) => {
+      const xa = Math.max(0, Math.floor(x0)), ya = Math.max(0, Math.floor(y0));
+      const xb = Math.min(bmp.width, Math.ceil(x0 + w)), yb = Math.min(bmp.height, Math.ceil(y0 + h));
+      const counts = new Map();
+      const hits = Object.fromEntries(Object.keys(colours).map((k) => [k, 0]));
+      for (let y = ya; y < yb; y++) {
+        for (let x = xa; x < xb; x++) {
+          const i = 4 * (y * bmp.width + x);
+          const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+          counts.set(k, (counts.get(k) ?? 0) + 1);
+          for (const [name, [r, gg, b, tol]] of Object.entries(colours)) {
+            if (Math.abs(d[i] - r) <= tol && Math.abs(d[i + 1] - gg) <= tol && Math.abs(d[i + 2] - b) <= tol) hits[name]++;
+          }
+        }
+      }
+      let bg = 0, bgCount = -1;
+      for (const [k, n] of counts) if (n > bgCount) { bg = k; bgCount = n; }
+      const [br, bgG, bb] = [bg >> 16, (bg >> 8) & 255, bg & 255];
+      let differing = 0;
+      for (let y = ya; y < yb; y++) {
+        for (let x = xa; x < xb; x++) {
+          const i = 4 * (y * bmp.width + x);
+          if (Math.abs(d[i] - br) + Math.abs(d[i + 1] - bgG) + Math.abs(d[i + 2] - bb) > 24) differing++;
+        }
+      }
+      const total = Math.max(1, (xb - xa) * (yb - ya));
+      return {
+        rect: [xa, ya, xb - xa, yb - ya],
+        background: "#" + bg.toString(16).padStart(6, "0"),
+        distinctColours: counts.size,
+        nonBackgroundPixels: differing,
+        nonBackgroundFraction: differing / total,
+        colours: hits,
+      };
     };
-  }, png.toString("base64"));
+    const whole = measure([0, 0, bmp.width, bmp.height]);
+    const out = { width: bmp.width, height: bmp.height, ...whole, regions: {} };
+    for (const [name, region] of Object.entries(regions)) out.regions[name] = measure(region.rect, region.colours);
+    return out;
+  }, { b64: png.toString("base64"), regions });
+}
+
+// Width and height from a PNG's IHDR chunk, or null if the bytes are not a PNG.
+function pngSize(buf) {
+  const signature = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
+  if (buf.length < 24 || signature.some((b, i) => buf[i] !== b) || buf.toString("latin1", 12, 16) !== "IHDR") return null;
+  return [buf.readUInt32BE(16), buf.readUInt32BE(20)];
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// ---------------------------------------------------------------- the app, driven
+// What the app published after its last frame (src/web.rs: data-app-state, data-widget-rects).
+async function readProbe(page) {
+  return page.evaluate(() => {
+    const c = document.getElementById("yawlab_canvas");
+    const parse = (text) => { try { return text ? JSON.parse(text) : null; } catch { return null; } };
+    return { state: parse(c?.dataset.appState), rects: parse(c?.dataset.widgetRects) ?? {} };
+  });
+}
+
+async function waitForProbe(page, what, pred, timeoutMs = 60_000) {
+  const t0 = Date.now();
+  let last = null;
+  while (Date.now() - t0 < timeoutMs) {
+    last = await readProbe(page);
+    if (last.state && pred(last)) return last;
+    await sleep(100);
+  }
+  throw new Error(`no ${what} within ${timeoutMs} ms; the app shows ${JSON.stringify(last?.state)}`);
+}
+
+// Waits until the widget `name` has the same rect in two different egui passes (a popup's first pass
+// only sizes it, somewhere else), and returns that probe.
+async function waitForSettledRect(page, name, timeoutMs = 20_000) {
+  const t0 = Date.now();
+  let seen = null;
+  while (Date.now() - t0 < timeoutMs) {
+    const p = await readProbe(page);
+    const r = p.rects[name];
+    if (r && seen && p.state.pass !== seen.pass && r.every((v, i) => Math.abs(v - seen.rect[i]) < 0.5)) return p;
+    seen = r ? { rect: r, pass: p.state?.pass } : null;
+    await sleep(100);
+  }
+  throw new Error(`widget ${name} did not settle within ${timeoutMs} ms (published: ${JSON.stringify(seen)})`);
+}
+
+// A real mouse click on the published widget `name`, at a fraction `fx` of its width, once it settled.
+async function clickWidget(page, box, name, fx = 0.5) {
+  const p = await waitForSettledRect(page, name);
+  await clickRect(page, box, p.rects[name], fx);
+  return p;
+}
+
+// A real mouse click (move, press, release) at a fraction of a rect.
+async function clickRect(page, box, rect, fx = 0.5) {
+  const x = box.x + rect[0] + rect[2] * fx, y = box.y + rect[1] + rect[3] / 2;
+  await page.mouse.move(x, y);
+  await sleep(100);
+  await page.mouse.down();
+  await sleep(100);
+  await page.mouse.up();
+}
+
+// The checks that need the running app: what the UI says, pixel facts of the car view and the plots,
+// a preset picked and the speed dragged with the mouse, and the file buttons (downloads and uploads).
+async function exerciseApp({ page, canvas, mode, spec, check, result }) {
+  const box = (await canvas.boundingBox()) ?? { x: 0, y: 0 };
+  const timings = {};
+  result.interaction = { timings };
+  // Runs one step; a step that throws is a failed check named after it, and the next steps still run.
+  const step = async (name, fn) => {
+    const t0 = Date.now();
+    try {
+      await fn();
+    } catch (err) {
+      check(name, false, String(err?.message ?? err).split("\n")[0]);
+    }
+    timings[name] = Date.now() - t0;
+  };
+  const shot = async (name, regions) => {
+    const file = path.join(opts.out, `${mode}${name}.png`);
+    const png = await canvas.screenshot({ path: file, timeout: 30_000 });
+    return { file, ...(await analysePng(page, png, regions)) };
+  };
+  let probe = null;
+
+  await step("the UI names the backend", async () => {
+    probe = await waitForProbe(page, "app state", () => true, 30_000);
+    const line = probe.state.adapter;
+    result.uiAdapterLine = line;
+    const want = opts.expectBackend ? `wgpu: ${spec.backend} · ` : "wgpu: ";
+    check(`the UI says which backend it runs on (${want.trim()} …)`, line.startsWith(want), JSON.stringify(line));
+  });
+
+  await step("the simulation runs", async () => {
+    const t0 = Date.now(), sim0 = probe?.state.t_s ?? 0;
+    probe = await waitForProbe(page, "3 s of simulated time", (p) => p.state.t_s >= 3.0, 90_000);
+    const wallS = (Date.now() - t0) / 1000;
+    result.simSecondsPerWallSecond = (probe.state.t_s - sim0) / wallS;
+    check("the simulation ran 3 s", true, `t = ${probe.state.t_s.toFixed(3)} s after ${wallS.toFixed(1)} s of waiting (${result.simSecondsPerWallSecond.toFixed(2)} sim s per wall s)`);
+  });
+
+  await step("screenshot of the running app", async () => {
+    const r = probe.rects;
+    const regions = {};
+    if (r.view) regions.view = { rect: r.view };
+    if (r.plots) regions.plots = { rect: r.plots, colours: { linear: [...COLOURS.linear, 40], nonlinear: [...COLOURS.nonlinear, 40] } };
+    // The body is drawn solid: its exact colour around the centre of gravity (the view's legend uses the
+    // same colours, so only near the car counts).
+    if (r["car:linear"]) regions.linearCar = { rect: [r["car:linear"][0] - 10, r["car:linear"][1] - 10, 20, 20], colours: { body: [...COLOURS.linear, 8] } };
+    if (r["car:nonlinear"]) regions.nonlinearCar = { rect: [r["car:nonlinear"][0] - 30, r["car:nonlinear"][1] - 30, 60, 60], colours: { body: [...COLOURS.nonlinear, 8] } };
+    const px = await shot("", regions);
+    result.screenshot = px;
+    check("canvas screenshot shows more than the background",
+      px.nonBackgroundFraction > 0.002 && px.distinctColours > 8,
+      `${px.width}x${px.height}, bg ${px.background}, ${(100 * px.nonBackgroundFraction).toFixed(2)}% other pixels, ${px.distinctColours} colours -> ${px.file}`);
+    const g = px.regions;
+    check("the car view is drawn (not just the ground)", !!g.view && g.view.nonBackgroundFraction > 0.02 && g.view.distinctColours > 20,
+      g.view ? `view ${g.view.rect.join("x")}: ${(100 * g.view.nonBackgroundFraction).toFixed(1)}% non-ground, ${g.view.distinctColours} colours` : "no view rect published");
+    check("the linear car's blue body is at its centre of gravity", (g.linearCar?.colours.body ?? 0) >= 40,
+      g.linearCar ? `${g.linearCar.colours.body} of 400 px around (${r["car:linear"].slice(0, 2).map(Math.round)})` : "no car:linear published");
+    check("the non-linear car's orange body is near its centre of gravity", (g.nonlinearCar?.colours.body ?? 0) >= 20,
+      g.nonlinearCar ? `${g.nonlinearCar.colours.body} of 3600 px around (${r["car:nonlinear"].slice(0, 2).map(Math.round)})` : "no car:nonlinear published");
+    check("the time plots show both models' lines", (g.plots?.colours.linear ?? 0) >= 100 && (g.plots?.colours.nonlinear ?? 0) >= 100,
+      g.plots ? `plots ${g.plots.rect.join("x")}: ${g.plots.colours.linear} blue, ${g.plots.colours.nonlinear} orange px, ${(100 * g.plots.nonBackgroundFraction).toFixed(1)}% non-background` : "no plots rect published");
+  });
+
+  // Readout colours, before and after the speed change.
+  const readouts = async (name) => {
+    const r = (await readProbe(page)).rects.readouts;
+    if (!r) throw new Error("no readouts rect published");
+    const px = await shot(name, { readouts: { rect: r, colours: { green: [...COLOURS.stableGreen, 30], red: [...COLOURS.unstableRed, 30] } } });
+    return { file: px.file, ...px.regions.readouts.colours };
+  };
+  let before = null;
+
+  await step("pick the oversteer preset with the mouse", async () => {
+    // The combo's button is at the left of its rect (the label "preset" follows it).
+    await clickWidget(page, box, "preset", 0.25);
+    await clickWidget(page, box, "preset:oversteer-sedan");
+    probe = await waitForProbe(page, "the oversteer preset", (p) => p.state.preset === "oversteer-sedan" && p.state.verdict.includes("143.3"), 20_000);
+    check("the preset combo loads oversteer-sedan", probe.state.stable === true, `${probe.state.verdict}, t = ${probe.state.t_s.toFixed(2)} s`);
+    before = await readouts("-oversteer-100kmh");
+  });
+
+  await step("drag the speed slider past the critical speed", async () => {
+    probe = await waitForSettledRect(page, "speed");
+    const rail = probe.rects.speed;
+    // egui's slider maps 5..250 km/h onto the rail shrunk by the handle's radius (height / 2.5).
+    const radius = rail[3] / 2.5, x0 = rail[0] + radius, x1 = rail[0] + rail[2] - radius;
+    const xOf = (kmh) => box.x + x0 + ((kmh - 5) / 245) * (x1 - x0);
+    const y = box.y + rail[1] + rail[3] / 2;
+    await page.mouse.move(xOf(probe.state.speed_kmh), y);
+    await sleep(100);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) {
+      await page.mouse.move(xOf(probe.state.speed_kmh + ((160 - probe.state.speed_kmh) * i) / 10), y);
+      await sleep(50);
+    }
+    await page.mouse.up();
+    probe = await waitForProbe(page, "a speed past 143.3 km/h", (p) => p.state.speed_kmh > 143.3 && p.state.stable === false, 20_000);
+    const s = probe.state;
+    check("dragging the speed slider to ~160 km/h makes the readout say unstable",
+      s.speed_kmh > 150 && s.speed_kmh < 170 && s.verdict.startsWith("UNSTABLE above the critical speed (143.3 km/h)"),
+      `${s.speed_kmh.toFixed(1)} km/h: ${s.verdict}`);
+    const after = await readouts("-oversteer-160kmh");
+    result.interaction.readoutPixels = { before, after };
+    check("the readout region turns from green to red", !!before && after.red >= 30 && after.red > before.red && after.green < before.green,
+      `green ${before?.green} -> ${after.green} px, red ${before?.red} -> ${after.red} px (${after.file})`);
+  });
+
+  // ---- files
+  const download = async (name) => {
+    const [d] = await Promise.all([page.waitForEvent("download", { timeout: 30_000 }), clickWidget(page, box, name)]);
+    const file = path.join(opts.out, `${mode}-${d.suggestedFilename()}`);
+    await d.saveAs(file);
+    return { name: d.suggestedFilename(), file, bytes: await fsp.readFile(file) };
+  };
+  const upload = async (name, text) => {
+    const [chooser] = await Promise.all([page.waitForEvent("filechooser", { timeout: 30_000 }), clickWidget(page, box, "open_vehicle")]);
+    await chooser.setFiles({ name, mimeType: "application/toml", buffer: Buffer.from(text) });
+  };
+  let vehicleToml = null;
+
+  await step("CSV download", async () => {
+    const { name, file, bytes } = await download("export_csv");
+    const lines = bytes.toString("utf8").trimEnd().split("\n");
+    const header = "t_s,steer_deg,v_mps,r_radps,beta_deg,alpha_f_deg,alpha_r_deg,fy_f_n,fy_r_n,ay_g,x_m,y_m,psi_deg,model";
+    const models = new Set(lines.slice(1).map((l) => l.split(",").at(-1)));
+    check("the CSV button downloads the run with simulate's columns and the model",
+      /^yawlab-run-\d+\.csv$/.test(name) && lines[0] === header && lines.length > 100 && models.has("linear") && models.has("nonlinear"),
+      `${name}: ${lines.length - 1} rows, models ${[...models].join("+")}, header ${lines[0] === header ? "as simulate --csv + model" : JSON.stringify(lines[0])} -> ${file}`);
+  });
+
+  await step("vehicle TOML download", async () => {
+    const { name, file, bytes } = await download("save_vehicle");
+    vehicleToml = bytes.toString("utf8");
+    const speed = Number(/^speed_kmh = (.*)$/m.exec(vehicleToml)?.[1]);
+    check("save TOML downloads the vehicle on the sliders",
+      /^vehicle-\d+\.toml$/.test(name) && vehicleToml.includes("rear_cornering_stiffness_n_per_deg = -924.4") && speed > 143.3,
+      `${name}: speed_kmh = ${speed} -> ${file}`);
+  });
+
+  await step("upload a broken vehicle TOML", async () => {
+    await upload("broken.toml", "mass_kg = 1500.0\nwheelbase_m = 2.5\nwheels = 4\n");
+    probe = await waitForProbe(page, "an error for broken.toml", (p) => !!p.state.vehicle_error, 20_000);
+    check("a broken vehicle file is refused, naming file and line", probe.state.vehicle_error.startsWith("broken.toml:3:"),
+      JSON.stringify(probe.state.vehicle_error));
+  });
+
+  await step("upload a good vehicle TOML", async () => {
+    const text = (vehicleToml ?? "").replace(/^speed_kmh = .*$/m, "speed_kmh = 120.0");
+    await upload("oversteer-120.toml", text);
+    probe = await waitForProbe(page, "the uploaded vehicle", (p) => p.state.preset === "(file) oversteer-120.toml", 20_000);
+    const s = probe.state;
+    check("an uploaded vehicle file replaces the vehicle (speed included)",
+      Math.abs(s.speed_kmh - 120) < 1e-6 && s.stable === true && s.vehicle_error === null,
+      `${s.preset}: ${s.speed_kmh} km/h, ${s.verdict}`);
+  });
+
+  await step("screenshot download", async () => {
+    const { name, file, bytes } = await download("screenshot");
+    const size = pngSize(bytes);
+    const px = await page.evaluate(() => { const c = document.getElementById("yawlab_canvas"); return [c.width, c.height]; });
+    check("the screenshot button downloads a PNG of the canvas",
+      /^yawlab-\d+\.png$/.test(name) && size && size[0] === px[0] && size[1] === px[1],
+      `${name}: ${size ? size.join("x") : "not a PNG"} (canvas ${px.join("x")}), ${bytes.length} bytes -> ${file}`);
+  });
 }
 
 // ---------------------------------------------------------------- one mode
@@ -215,7 +484,8 @@ async function runMode(mode, baseUrl, run) {
       // not pass the flag ourselves.
       ignoreDefaultArgs: spec.flags.includes("--enable-unsafe-swiftshader") ? [] : ["--enable-unsafe-swiftshader"],
       env: browserEnv,
-      viewport: { width: 1024, height: 640 },
+      // The native window's size, so the page shows the layout of the native screenshots.
+      viewport: { width: 1280, height: 800 },
       deviceScaleFactor: 1,
       timeout: 60_000,
     });
@@ -286,13 +556,9 @@ async function runMode(mode, baseUrl, run) {
     }
 
     await fsp.mkdir(opts.out, { recursive: true });
-    const shotPath = path.join(opts.out, `${mode}.png`);
-    const png = await canvas.screenshot({ path: shotPath, timeout: 30_000 });
-    const px = await analysePng(page, png);
-    result.screenshot = { path: shotPath, ...px };
-    check("canvas screenshot shows more than the background",
-      px.nonBackgroundFraction > 0.002 && px.distinctColours > 8,
-      `${px.width}x${px.height}, bg ${px.background}, ${(100 * px.nonBackgroundFraction).toFixed(2)}% other pixels, ${px.distinctColours} colours -> ${shotPath}`);
+    if (!state.startError && state.firstFrameMs !== null) {
+      await exerciseApp({ page, canvas, mode, spec, check, result });
+    }
 
     check("no console error, uncaught exception or failed request", errors.length === 0, errors.slice(0, 5).join(" | "));
 
@@ -353,6 +619,13 @@ try {
 }
 await fsp.mkdir(opts.out, { recursive: true });
 await fsp.writeFile(path.join(opts.out, "report.json"), JSON.stringify(results, null, 2));
+console.log("summary (load = navigation start to the first painted frame):");
+for (const r of results) {
+  const passed = r.checks.filter((c) => c.ok).length;
+  const rate = r.simSecondsPerWallSecond == null ? "?" : r.simSecondsPerWallSecond.toFixed(2);
+  console.log(`  ${r.mode}${opts.runs > 1 ? "#" + r.run : ""}: backend ${r.backend}, load-to-first-frame ${r.firstFrameMs} ms, ` +
+    `sim ${rate} s per wall s, ${passed}/${r.checks.length} checks passed; UI line ${JSON.stringify(r.uiAdapterLine ?? null)}`);
+}
 const all = results.flatMap((r) => r.checks);
 const failed = all.filter((c) => !c.ok).length;
 console.log(`report: ${path.join(opts.out, "report.json")}`);

@@ -553,6 +553,7 @@ impl YawlabApp {
         };
         self.probe = Probe {
             state: ProbeState {
+                pass: ctx.cumulative_pass_nr(),
                 t_s: self.time_s(),
                 paused: self.status.paused,
                 speed_kmh: crate::model::mps_to_kmh(self.settings.params.speed_mps),
@@ -849,6 +850,19 @@ impl YawlabApp {
         let params = self.sent.params.clone();
         let rect = top_down_ui(ui, &mut self.view, &params, &cars, &cones, &overlay);
         mark(ui, "view", rect);
+        // Where each car's centre of gravity is drawn, for tests that look for its body colour there.
+        for car in &cars {
+            if let Some(s) = car.history.latest() {
+                let p = crate::render::top_down::world_to_screen_px(&self.view.drawn_camera, rect, [s.x_m, s.y_m]);
+                if rect.contains(p) {
+                    mark(
+                        ui,
+                        format!("car:{}", csv_model_name(car.kind)),
+                        egui::Rect::from_min_size(p, egui::Vec2::ZERO),
+                    );
+                }
+            }
+        }
     }
 
     fn request_screenshot(&mut self, ctx: &egui::Context) {

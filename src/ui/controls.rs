@@ -235,15 +235,13 @@ pub fn input_ui(ui: &mut Ui, input: &mut InputSettings, speed_mps: f64) -> bool 
     slalom
 }
 
-/// Linear, non-linear or both.
+/// Linear, non-linear or both, laid out in the caller's (wrapping) row.
 pub fn models_ui(ui: &mut Ui, models: &mut ModelChoice) {
-    ui.horizontal(|ui| {
-        ui.label("model").on_hover_text("Which equations of motion run. Changing this restarts from rest.");
-        ui.selectable_value(models, ModelChoice::Linear, "linear")
-            .on_hover_text("Small angles, linear tires (thesis section 4.5).");
-        ui.selectable_value(models, ModelChoice::Nonlinear, "non-linear")
-            .on_hover_text("atan slip angles, cos δ, Radt / Magic Formula tires with a friction limit (section 4.6).");
-        ui.selectable_value(models, ModelChoice::Both, "both")
-            .on_hover_text("Both models on the same input, overlaid: linear blue, non-linear orange.");
-    });
+    ui.label("model").on_hover_text("Which equations of motion run. Changing this restarts from rest.");
+    ui.selectable_value(models, ModelChoice::Linear, "linear")
+        .on_hover_text("Small angles, linear tires (thesis section 4.5).");
+    ui.selectable_value(models, ModelChoice::Nonlinear, "non-linear")
+        .on_hover_text("atan slip angles, cos δ, Radt / Magic Formula tires with a friction limit (section 4.6).");
+    ui.selectable_value(models, ModelChoice::Both, "both")
+        .on_hover_text("Both models on the same input, overlaid: linear blue, non-linear orange.");
 }

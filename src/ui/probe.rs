@@ -50,6 +50,9 @@ pub struct FileNote {
 /// The state the app shows, after a frame.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct ProbeState {
+    /// egui's pass counter at this frame: a rect seen at two different passes has settled (a popup's
+    /// first pass only sizes it).
+    pub pass: u64,
     /// Simulated time of the run, s.
     pub t_s: f64,
     /// Whether the run is paused.
