@@ -164,6 +164,9 @@ fn the_car_is_drawn_where_the_simulation_put_it() {
     let mut app = app_at(linear_only(Settings::default()), 4.0);
     app.view_mut().axle_arrows = false;
     let image = render(&mut app);
+    // The side panel names the adapter the picture was rendered on.
+    let line = app.adapter().expect("the off-screen renderer tells the app its adapter");
+    assert!(line.starts_with("wgpu: Vulkan · ") || line.starts_with("wgpu: Gl · "), "{line}");
     let view = *app.view();
     let s = *app.history(ModelKind::Linear).latest().unwrap();
     assert!((s.t_s - 4.0).abs() < 1e-9);

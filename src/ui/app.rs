@@ -361,14 +361,6 @@ impl YawlabApp {
         labelled_traces_csv(kinds.iter().map(|&k| (csv_model_name(k), self.history(k).iter())))
     }
 
-    /// Opens the vehicle file at `path` (native), as the side panel's open button does. The vehicle is
-    /// taken in the next frame.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn open_vehicle_path(&mut self, path: &str) {
-        self.set_vehicle_path(path);
-        self.files.open_path(path);
-    }
-
     /// Shows a plot tab.
     pub fn set_tab(&mut self, tab: PlotTab) {
         self.tab = tab;
