@@ -353,3 +353,14 @@ fn tire_curve_starts_on_the_linear_tire_and_saturates_at_the_friction_limit() {
     let peak = rows.iter().map(|r| -r[1]).fold(0.0, f64::max);
     assert!((peak - peak_expected).abs() < 0.002 * peak_expected, "{peak} vs {peak_expected}");
 }
+
+#[test]
+fn a_saved_vehicle_reads_as_typed() {
+    // 120 km/h goes to m/s and back; the file says 120.0, not 120.00000000000001.
+    let p = VehicleParams::thesis_sedan().with_speed_mps(kmh_to_mps(120.0));
+    let text = p.to_toml_string();
+    assert!(text.contains("speed_kmh = 120.0\n"), "{text}");
+    assert!(text.contains("front_cornering_stiffness_n_per_deg = -1230.5\n"), "{text}");
+    let back = VehicleParams::from_toml_str(&text, "saved.toml").unwrap();
+    assert!((back.speed_mps / p.speed_mps - 1.0).abs() < 1e-12);
+}

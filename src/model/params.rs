@@ -219,17 +219,26 @@ impl VehicleParams {
     /// gives them, so the file reads like the thesis' parameter listing.
     #[must_use]
     pub fn to_toml_string(&self) -> String {
+        // The unit conversions leave rounding dust (120 km/h reads back as 120.00000000000001); twelve
+        // significant digits are far below any measured quantity and read as the user typed them.
+        let tidy = |x: f64| {
+            if x == 0.0 || !x.is_finite() {
+                return x;
+            }
+            let scale = 10f64.powi(11 - x.abs().log10().floor() as i32);
+            (x * scale).round() / scale
+        };
         let file = VehicleFile {
             mass_kg: Some(self.mass_kg),
             yaw_inertia_kg_m2: Some(self.yaw_inertia_kg_m2),
             front_weight_fraction: Some(self.front_weight_fraction),
             wheelbase_m: Some(self.wheelbase_m),
             aero_point_from_front_m: Some(self.aero_point_from_front_m),
-            front_cornering_stiffness_n_per_deg: Some(self.front_cornering_stiffness_n_per_rad / DEG_PER_RAD),
+            front_cornering_stiffness_n_per_deg: Some(tidy(self.front_cornering_stiffness_n_per_rad / DEG_PER_RAD)),
             front_cornering_stiffness_n_per_rad: None,
-            rear_cornering_stiffness_n_per_deg: Some(self.rear_cornering_stiffness_n_per_rad / DEG_PER_RAD),
+            rear_cornering_stiffness_n_per_deg: Some(tidy(self.rear_cornering_stiffness_n_per_rad / DEG_PER_RAD)),
             rear_cornering_stiffness_n_per_rad: None,
-            speed_kmh: Some(mps_to_kmh(self.speed_mps)),
+            speed_kmh: Some(tidy(mps_to_kmh(self.speed_mps))),
             speed_mps: None,
             track_width_m: Some(self.track_width_m),
             tire: Some(self.tire.clone()),
