@@ -1,7 +1,8 @@
 //! The visualiser, headless, on the software adapter: snapshots of the main layouts (egui_kittest with
 //! wgpu, reference PNGs in tests/snapshots/), facts the picture must show whatever the reference says (the
 //! car where the simulation put it, the trail along the computed path, a right turn curving right), a
-//! scripted interaction (oversteer preset, speed past the critical speed, the readout says unstable), and
+//! scripted interaction (oversteer preset, speed past the critical speed, the readout says unstable), a
+//! slider change already shown by the Bode plot and readouts of the frame it happens in, and
 //! `yawlab screenshot` writing a PNG of the requested size.
 //!
 //! Deterministic: the app's simulation runs only when told, in fixed 1 ms steps, with no clock.
@@ -321,6 +322,69 @@ fn dragging_the_speed_past_the_critical_speed_says_unstable_and_the_car_diverges
     h.run();
     assert!(h.query_by_label_contains("diverged").is_none(), "reset clears the divergence");
     assert!(h.state().time_s() <= 0.5 + 1e-9);
+}
+
+/// The pixels of `image` inside `rect` (egui points at one pixel per point).
+fn region(image: &RgbaImage, rect: [f32; 4]) -> Vec<[u8; 4]> {
+    let [x, y, w, h] = rect.map(|v| v.round() as u32);
+    (y..y + h).flat_map(|row| (x..x + w).filter_map(move |col| image.pixel(col, row))).collect()
+}
+
+/// The harness's last frame, rendered.
+fn rendered<S>(h: &mut Harness<'_, S>) -> RgbaImage {
+    let image = h.render().unwrap();
+    RgbaImage { width: image.width(), height: image.height(), pixels: image.into_raw() }
+}
+
+/// How many pixels of two equally sized regions differ by more than `tolerance` in a channel.
+fn differing(a: &[[u8; 4]], b: &[[u8; 4]], tolerance: u8) -> usize {
+    assert_eq!(a.len(), b.len());
+    a.iter().zip(b).filter(|(p, q)| !close(**p, **q, tolerance)).count()
+}
+
+#[test]
+fn a_speed_change_shows_in_the_bode_plot_and_readouts_in_the_same_frame() {
+    if !gpu_or_skip("a_speed_change_shows_in_the_bode_plot_and_readouts_in_the_same_frame") {
+        return;
+    }
+    let settings =
+        Settings { input: InputSettings { kind: InputKind::Sine, ..InputSettings::default() }, ..Settings::default() };
+    let bode_app = |settings: Settings| {
+        let mut app = app_at(settings, 1.0);
+        app.set_tab(PlotTab::Bode);
+        app
+    };
+    let mut h = harness(bode_app(settings.clone()));
+    h.run();
+    let before = rendered(&mut h);
+    let plots = h.state().probe().widgets.0["plots"];
+    let readouts = h.state().probe().widgets.0["readouts"];
+
+    // Press on the speed knob, then move the pointer in one frame and render exactly that frame.
+    let rail = h.get_by_role_and_label(egui::Role::Slider, "speed").rect();
+    let from = egui::pos2(rail.left() + rail.width() * (100.0 - 5.0) / 245.0, rail.center().y);
+    h.hover_at(from);
+    h.drag_at(from);
+    h.step();
+    h.hover_at(from + egui::vec2(rail.width() * 0.2, 0.0));
+    h.step();
+    let after = rendered(&mut h);
+    let speed_mps = h.state().settings().params.speed_mps;
+    assert!(speed_mps * 3.6 > 130.0, "the drag moved the speed to {} km/h", speed_mps * 3.6);
+
+    // What the app shows when it starts at that speed, settled over many frames.
+    let mut fresh_settings = settings;
+    fresh_settings.params.speed_mps = speed_mps;
+    let mut fresh = harness(bode_app(fresh_settings));
+    fresh.run();
+    let reference = rendered(&mut fresh);
+
+    for (name, rect) in [("Bode plot", plots), ("readouts", readouts)] {
+        let (b, a, r) = (region(&before, rect), region(&after, rect), region(&reference, rect));
+        assert!(differing(&b, &a, 8) > 100, "the {name} changed in the frame the slider moved");
+        let off = differing(&a, &r, 8);
+        assert!(off <= 16, "the {name} in that frame is already the new speed's: {off} pixels differ");
+    }
 }
 
 #[test]
