@@ -156,6 +156,28 @@ fn simulate_csv_agrees_with_the_library_run() {
         assert_eq!(row[4], s.beta_rad.to_degrees());
         assert_eq!(row[11], s.y_m);
     }
+    // RK4 rows come at the times asked for (multiples of the output step), one per time.
+    let (_, rk4) = csv(&ok(&[
+        "simulate",
+        "--speed",
+        "100",
+        "--input",
+        "step",
+        "--method",
+        "rk4",
+        "--dt",
+        "0.002",
+        "--output-step",
+        "0.01",
+        "--duration",
+        "0.2",
+        "--csv",
+        "-",
+    ]));
+    assert_eq!(rk4.len(), 21);
+    for (k, row) in rk4.iter().enumerate() {
+        assert!((row[0] - 0.01 * k as f64).abs() < 1e-12, "row {k} at t = {}", row[0]);
+    }
     // A right turn: positive steer, positive yaw rate, the car ends up to the right (y > 0).
     let last = rows.last().unwrap();
     assert!(last[3] > 0.0 && last[11] > 0.0 && last[12] > 0.0);
@@ -199,6 +221,9 @@ fn simulate_sums_inputs_and_reads_a_steer_history() {
     std::fs::write(&path, "t_s,steer_deg\n0,0\n0.5,1\n0.4,1\n").unwrap();
     let err = fails(&["simulate", "--speed", "100", "--input", "csv", "--steer-csv", p]);
     assert!(err.contains(":4") && err.contains("t_s"), "{err}");
+    std::fs::write(&path, "t_s,steer_deg\n0,0\n0.5,120\n").unwrap();
+    let err = fails(&["simulate", "--speed", "100", "--input", "csv", "--steer-csv", p]);
+    assert!(err.contains("steer.csv:3") && err.contains("120") && err.contains("[-90, 90] degrees"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -222,12 +247,55 @@ fn sweep_gives_a_row_per_speed() {
     let ay = header.iter().position(|h| *h == "final_ay_g").unwrap();
     assert!(rows.windows(2).all(|w| w[1][ay] > w[0][ay]));
     assert!((rows[4][ay] - 0.95).abs() < 0.01);
+    // Each row is the library's summary of that manoeuvre, bit for bit.
+    let model =
+        Model::new(ModelKind::Nonlinear, &VehicleParams::thesis_sedan().with_speed_mps(kmh_to_mps(90.0))).unwrap();
+    let summary = yawlab::sim::summarize(
+        &model,
+        &InputSpec::steer(SteerProfile::thesis(SteerShape::Step)),
+        &RunOptions::default(),
+    );
+    let col = |name: &str| rows[2][header.iter().position(|h| *h == name).unwrap()];
+    assert_eq!(col("final_r_degps"), summary.last.r_radps.to_degrees());
+    assert_eq!(col("peak_r_degps"), summary.peak_r_radps.value.to_degrees());
+    assert_eq!(col("t_peak_r_s"), summary.peak_r_radps.t_s);
+    assert_eq!(col("r_overshoot_pct"), summary.yaw_rate_overshoot_percent().unwrap());
+    assert_eq!(col("peak_beta_deg"), summary.peak_beta_rad.value.to_degrees());
+    assert_eq!(col("final_ay_g"), summary.last.ay_mps2 / yawlab::model::GRAVITY_MPS2);
+    assert_eq!(col("peak_alpha_r_deg"), summary.peak_alpha_r_rad.value.to_degrees());
 }
 
 #[test]
 fn bad_input_is_named_with_its_value_and_range() {
     let err = fails(&["bode", "--speed", "0.5"]);
-    assert!(err.contains("speed_mps") && err.contains("1 km/h"), "{err}");
+    assert!(err.contains("--speed 0.5 km/h") && err.contains("1 to 1000 km/h"), "{err}");
+    // Negative numbers are values, not options, and get the range too.
+    let err = fails(&["metrics", "--speed", "-10"]);
+    assert!(err.contains("--speed -10 km/h") && err.contains("1 to 1000 km/h"), "{err}");
+    let err = fails(&["sweep", "--input", "step", "--speeds", "-10:100:3"]);
+    assert!(err.contains("a speed of --speeds -10 km/h"), "{err}");
+    // Absurd magnitudes are refused before they can overflow into NaN.
+    let err = fails(&["metrics", "--speed", "1e308"]);
+    assert!(err.contains("1 to 1000 km/h"), "{err}");
+    let err = fails(&["bode", "--speed", "100", "--freq-hz", "1e155"]);
+    assert!(err.contains("--freq-hz 1e155") && err.contains("(0, 1e6] Hz"), "{err}");
+    let err = fails(&["bode", "--speed", "100", "--freq-hz", "-1"]);
+    assert!(err.contains("--freq-hz -1"), "{err}");
+    let err = fails(&["bode", "--speed", "100", "--points", "1000000"]);
+    assert!(err.contains("--points 1000000") && err.contains("100000"), "{err}");
+    // Tolerances tighter than double precision, and RK4 work beyond patience, are refused up front.
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--rtol", "1e-300"]);
+    assert!(err.contains("--rtol = 1e-300") && err.contains("[2.220446049250313e-14, 0.1]"), "{err}");
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--atol", "1e-300"]);
+    assert!(err.contains("--atol = 1e-300"), "{err}");
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--method", "rk4", "--dt", "1e-9"]);
+    assert!(err.contains("RK4 steps") && err.contains("1e8"), "{err}");
+    // RK4 rows land on its steps: an output step that is not a multiple of dt is refused, naming one.
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--method", "rk4", "--dt", "0.003"]);
+    assert!(err.contains("--output-step 0.01") && err.contains("multiple of --dt 0.003"), "{err}");
+    // A table for people has a size; CSV has not.
+    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--duration", "100", "--output-step", "1e-4"]);
+    assert!(err.contains("--csv"), "{err}");
     let err = fails(&["metrics", "--preset", "no-such-car"]);
     assert!(err.contains("no-such-car") && err.contains("thesis-sedan"), "{err}");
     let err = fails(&["simulate", "--speed", "100", "--input", "step", "--rtol", "-1"]);
@@ -272,6 +340,18 @@ fn vehicle_files_are_read_validated_and_their_errors_located() {
     std::fs::write(&path, "rear_cornering_stiffness_n_per_deg = 900\n").unwrap();
     let err = fails(&["metrics", "--vehicle", p]);
     assert!(err.contains("rear_cornering_stiffness") && err.contains("< 0"), "{err}");
+    // The key, value and line as the file has them, not the SI field they were converted to; said once.
+    std::fs::write(&path, "mass_kg = 1500\n\nfront_cornering_stiffness_n_per_deg = 1230.5\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("car.toml:3: front_cornering_stiffness_n_per_deg = 1230.5 is outside"), "{err}");
+    assert_eq!(err.matches("is outside").count(), 1, "{err}");
+    std::fs::write(&path, "speed_kmh = 0.5\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("car.toml:1: speed_kmh = 0.5") && err.contains("1 to 1000 km/h"), "{err}");
+    // The non-linear tire is checked at the car's loads, by every command, naming the tire's key.
+    std::fs::write(&path, "mass_kg = 1775\n[tire]\nb5 = 0.1\n").unwrap();
+    let err = fails(&["metrics", "--vehicle", p]);
+    assert!(err.contains("car.toml:3: tire.b5 = 0.1") && err.contains("static load"), "{err}");
     std::fs::write(
         &path,
         "front_cornering_stiffness_n_per_deg = -1000\nfront_cornering_stiffness_n_per_rad = -50000\n",

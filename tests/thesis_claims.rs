@@ -127,6 +127,13 @@ fn low_frequency_bode_gains_equal_steady_state_gains_equal_the_end_of_a_simulati
             let (beta_ss, r_ss) = (g.sideslip_rad.unwrap(), g.yaw_rate_radps.unwrap());
             assert!((beta.gain - beta_ss.abs()).abs() <= 1e-6 * beta_ss.abs().max(1e-9), "{kmh} {beta_tf:?}");
             assert!((r.gain - r_ss.abs()).abs() <= 1e-6 * r_ss.abs(), "{kmh} {r_tf:?}");
+            // And its sign: the low-frequency phase is 0° for a positive gain, ±180° for a negative one.
+            for (point, gain, tf) in [(beta, beta_ss, beta_tf), (r, r_ss, r_tf)] {
+                if gain.abs() > 1e-12 {
+                    let signed = point.gain * point.phase_deg.to_radians().cos();
+                    assert!((signed - gain).abs() <= 1e-6 * gain.abs(), "{kmh} {tf:?}: {signed} vs {gain}");
+                }
+            }
         }
         // The simulation's end: 1 deg step steer, 10 000 N aero step, 1 deg slope step, 8 s.
         let model = LinearModel::new(&analysis.params).unwrap();
@@ -134,12 +141,11 @@ fn low_frequency_bode_gains_equal_steady_state_gains_equal_the_end_of_a_simulati
         let tol = Tolerances { rtol: 1e-10, atol: 1e-13 };
         let options = RunOptions { duration_s: 8.0, output_step_s: 0.5, method: yawlab::sim::Method::Rk23(tol) };
         let cases = [
-            (InputSpec::steer(SteerProfile::thesis(SteerShape::Step)), gains.steer, 1f64.to_radians(), -1.0),
+            (InputSpec::steer(SteerProfile::thesis(SteerShape::Step)), gains.steer, 1f64.to_radians()),
             (
                 InputSpec::single(yawlab::sim::InputComponent::AeroStep { force_n: 10_000.0, start_s: 0.0 }),
                 gains.aero,
                 10_000.0,
-                0.0,
             ),
             (
                 InputSpec::single(yawlab::sim::InputComponent::SlopeStep {
@@ -149,10 +155,9 @@ fn low_frequency_bode_gains_equal_steady_state_gains_equal_the_end_of_a_simulati
                 gains.slope,
                 // The simulation applies m g sin θ (DOF2DependParam.m); the gain is per unit of θ.
                 1f64.to_radians().sin(),
-                0.0,
             ),
         ];
-        for (input, g, x, _) in cases {
+        for (input, g, x) in cases {
             let end = *run(&model, &input, &options).samples.last().unwrap();
             let check = |name: &str, sim: f64, gain: f64| {
                 let expected = gain * x;
@@ -164,8 +169,11 @@ fn low_frequency_bode_gains_equal_steady_state_gains_equal_the_end_of_a_simulati
             };
             check("beta", end.beta_rad, g.sideslip_rad.unwrap());
             check("r", end.r_radps, g.yaw_rate_radps.unwrap());
+            check("alpha_f", end.alpha_f_rad, g.front_slip_rad.unwrap());
             check("alpha_r", end.alpha_r_rad, g.rear_slip_rad.unwrap());
             check("ay_g", end.ay_mps2 / GRAVITY_MPS2, g.lateral_accel_g.unwrap());
+            // In a steady turn the path's curvature is the heading's rate over the speed: r / u.
+            check("curvature", end.r_radps / analysis.params.speed_mps, g.curvature_per_m.unwrap());
         }
     }
 }
@@ -259,16 +267,6 @@ fn at_150_kmh_the_nonlinear_car_overshoots_in_every_quantity_and_the_linear_one_
 }
 
 #[test]
-fn the_linear_model_holds_to_about_half_a_g_for_this_car() {
-    // "for this tire and vehicle the linear tire model is reasonably accurate ... for lateral
-    // accelerations in excess of 0.5 g" — at 100 km/h (0.55 g) steady state agrees within 1.1 %, at
-    // 150 km/h (over 0.9 g) it is off by more than 25 %.
-    let end = |kmh, kind| ay_g(step_steer(kmh, kind, 6.0).samples.last().unwrap());
-    assert!(end(100.0, ModelKind::Linear) / end(100.0, ModelKind::Nonlinear) - 1.0 < 0.011);
-    assert!(end(150.0, ModelKind::Linear) / end(150.0, ModelKind::Nonlinear) - 1.0 > 0.25);
-}
-
-#[test]
 fn a_positive_aero_side_force_gives_a_negative_yaw_rate() {
     // Section 4.5.27: "Since the center of aerodynamic pressure is located behind the neutral steer point,
     // a positive aerodynamic side force produces a negative yaw velocity."
@@ -290,4 +288,44 @@ fn the_thesis_tolerance_is_what_rk23_is_asked_for_by_default() {
     // DOF2Control.m: tol = 1e-5.
     assert_eq!(Tolerances::default().rtol, 1e-5);
     assert_eq!(RunOptions::default().duration_s, 4.0);
+}
+
+#[test]
+fn the_linear_model_holds_to_about_0_35_g_in_general_and_0_5_g_for_this_car() {
+    // Section 4.6: "the linear vehicle model is valid for lateral accelerations up to approximately
+    // 0.35 g"; section 4.6.2: at 100 km/h (0.55 g) "the linear tire model is reasonably accurate ... for
+    // lateral accelerations in excess of 0.5 g"; chapter 5: "reasonably accurate ... up to slip angles of
+    // 2° and lateral accelerations of 0.5 g". Read "holds" as the thesis does at 30 and 49.84 km/h:
+    // steady lateral acceleration within 1 % of the non-linear model's. Step steers of growing size: the
+    // 1 % point depends on speed (0.73 g at 49.84 km/h, 0.55 g at 100, 0.41 g at 150), never below the
+    // general 0.35 g, at 0.5-0.6 g at the thesis' 100 km/h; beyond it the error grows fast.
+    let steady_ay_g = |kmh: f64, kind: ModelKind, steer_deg: f64| {
+        let model = Model::new(kind, &sedan_at(kmh)).unwrap();
+        let steer = SteerProfile { magnitude_rad: steer_deg.to_radians(), ..SteerProfile::thesis(SteerShape::Step) };
+        let options = RunOptions { duration_s: 6.0, output_step_s: 6.0, ..RunOptions::default() };
+        ay_g(run(&model, &InputSpec::steer(steer), &options).samples.last().unwrap())
+    };
+    for kmh in [49.84, 100.0, 150.0] {
+        // (non-linear ay, linear error) where the error first passes 1 %, and the error at 0.8 g.
+        let (mut holds_to_g, mut error_at_0_8_g) = (None, None);
+        for i in 1..=300 {
+            let steer_deg = 0.025 * f64::from(i);
+            let (linear, nonlinear) =
+                (steady_ay_g(kmh, ModelKind::Linear, steer_deg), steady_ay_g(kmh, ModelKind::Nonlinear, steer_deg));
+            let error = linear / nonlinear - 1.0;
+            if holds_to_g.is_none() && error > 0.01 {
+                holds_to_g = Some(nonlinear);
+            }
+            if error_at_0_8_g.is_none() && nonlinear >= 0.8 {
+                error_at_0_8_g = Some(error);
+            }
+        }
+        let holds = holds_to_g.unwrap();
+        assert!(holds >= 0.35, "{kmh} km/h: linear within 1 % only up to {holds} g");
+        if kmh == 100.0 {
+            assert!((0.5..0.6).contains(&holds), "{kmh} km/h: linear within 1 % up to {holds} g");
+        }
+        let late = error_at_0_8_g.unwrap();
+        assert!(late > 0.01, "{kmh} km/h: at 0.8 g the linear model is still within {late}");
+    }
 }

@@ -22,7 +22,7 @@ pub struct GuiArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Forward speed, km/h (default: the vehicle's, 100 for the presets).
-    #[arg(long, value_name = "KMH")]
+    #[arg(long, value_name = "KMH", allow_negative_numbers = true)]
     speed: Option<f64>,
     /// Open a bare window with one label instead (to measure the frame rate of eframe alone, with
     /// YAWLAB_STATS=1).
@@ -68,7 +68,7 @@ pub struct ScreenshotArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Forward speed, km/h (default: the vehicle's).
-    #[arg(long, value_name = "KMH")]
+    #[arg(long, value_name = "KMH", allow_negative_numbers = true)]
     speed: Option<f64>,
     #[command(flatten)]
     input: InputArgs,
@@ -106,7 +106,7 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 fn vehicle(args: &VehicleArgs, speed_kmh: Option<f64>) -> anyhow::Result<VehicleParams> {
     let params = args.load()?;
     match speed_kmh {
-        Some(kmh) => at_speed_kmh(&params, kmh),
+        Some(kmh) => at_speed_kmh(&params, kmh, "--speed"),
         None => Ok(params),
     }
 }

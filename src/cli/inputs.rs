@@ -68,7 +68,7 @@ pub struct InputArgs {
 
 fn check(name: &str, value: f64, ok: bool, allowed: &str) -> anyhow::Result<()> {
     if !value.is_finite() || !ok {
-        bail!("--{name} = {value} is outside the allowed range {allowed}");
+        bail!("--{name} = {} is outside the allowed range {allowed}", super::output::number(value));
     }
     Ok(())
 }
@@ -76,6 +76,23 @@ fn check(name: &str, value: f64, ok: bool, allowed: &str) -> anyhow::Result<()> 
 impl InputArgs {
     /// Builds the summed input for a car at `speed_mps` (the slalom's frequency depends on it).
     pub fn build(&self, speed_mps: f64) -> anyhow::Result<InputSpec> {
+        self.build_with(speed_mps, self.load_history()?.as_ref())
+    }
+
+    /// Reads the steer history of `--input csv`, if asked for (once, however many runs use it).
+    pub fn load_history(&self) -> anyhow::Result<Option<Arc<SteerHistory>>> {
+        if !self.inputs.contains(&InputKind::Csv) {
+            return Ok(None);
+        }
+        let Some(path) = &self.steer_csv else {
+            bail!("--input csv needs --steer-csv FILE");
+        };
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
+        Ok(Some(Arc::new(SteerHistory::from_csv_str(&text, path)?)))
+    }
+
+    /// [`Self::build`] with the steer history already read by [`Self::load_history`].
+    pub fn build_with(&self, speed_mps: f64, history: Option<&Arc<SteerHistory>>) -> anyhow::Result<InputSpec> {
         check("steer-deg", self.steer_deg, self.steer_deg.abs() <= 90.0, "[-90, 90] degrees")?;
         check("t0", self.t0_s, self.t0_s >= 0.0, ">= 0 s")?;
         check("ramp-s", self.ramp_s, self.ramp_s > 0.0, "> 0 s")?;
@@ -112,11 +129,10 @@ impl InputArgs {
                     InputComponent::SlopeStep { slope_rad: self.slope_deg.to_radians(), start_s: self.t0_s }
                 }
                 InputKind::Csv => {
-                    let Some(path) = &self.steer_csv else {
+                    let Some(history) = history else {
                         bail!("--input csv needs --steer-csv FILE");
                     };
-                    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
-                    InputComponent::SteerHistory(Arc::new(SteerHistory::from_csv_str(&text, path)?))
+                    InputComponent::SteerHistory(Arc::clone(history))
                 }
                 InputKind::None => continue,
             };

@@ -35,7 +35,7 @@ pub fn run(args: &MetricsArgs) -> anyhow::Result<()> {
     let per_speed = speeds
         .iter()
         .map(|&kmh| {
-            let analysis = LinearAnalysis::new(&at_speed_kmh(&params, kmh)?)?;
+            let analysis = LinearAnalysis::new(&at_speed_kmh(&params, kmh, "--speed")?)?;
             Ok((SpeedFigures::of(&analysis), SteadyStateGains::of(&analysis)))
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
@@ -81,7 +81,7 @@ fn metrics_json(params: &VehicleParams, h: &HandlingFigures, per_speed: &[(Speed
     handling.insert("character".into(), json!(h.character.word()));
     handling.insert("stability_factor_s2_per_m2".into(), json!(h.stability_factor_s2_per_m2));
     handling.insert("neutral_steer_point_from_front_axle_m".into(), json!(h.neutral_steer_point_from_front_m));
-    handling.insert("static_margin".into(), json!(h.static_margin));
+    handling.insert("static_margin_fraction_of_wheelbase".into(), json!(h.static_margin));
     insert_some(&mut handling, "tangent_speed_kmh", kmh(h.tangent_speed_mps));
     insert_some(&mut handling, "critical_speed_kmh", kmh(h.critical_speed_mps));
     insert_some(&mut handling, "characteristic_speed_kmh", kmh(h.characteristic_speed_mps));
@@ -231,6 +231,9 @@ pub fn fit(args: &FitArgs) -> anyhow::Result<()> {
         let fields: Vec<&str> = row.split([',', ' ', '\t']).filter(|f| !f.is_empty()).collect();
         let parsed: Option<Vec<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
         match parsed.as_deref() {
+            Some([a, b]) if !(a.is_finite() && b.is_finite()) => {
+                anyhow::bail!("{}:{}: `{row}`: t and y must be finite numbers", args.file, i + 1)
+            }
             Some([a, b]) => {
                 t.push(*a);
                 y.push(*b);

@@ -22,11 +22,70 @@ pub fn print_table(headers: &[&str], rows: &[Vec<String>]) {
     }
 }
 
+/// CSV written as it is made, to a file or stdout: a header line, then one line per row, numbers in
+/// full (shortest round-trip) precision. Nothing is held in memory but the buffer.
+pub struct CsvWriter {
+    out: std::io::BufWriter<Box<dyn Write>>,
+    dest: String,
+}
+
+impl CsvWriter {
+    /// Opens `dest` (`-` for stdout) and writes the header.
+    pub fn create(dest: &str, headers: &[&str]) -> anyhow::Result<Self> {
+        let sink: Box<dyn Write> = if dest == "-" {
+            Box::new(std::io::stdout().lock())
+        } else {
+            Box::new(std::fs::File::create(dest).with_context(|| format!("cannot write {dest}"))?)
+        };
+        let mut writer = Self { out: std::io::BufWriter::new(sink), dest: dest.to_owned() };
+        writer.line(headers.iter().copied())?;
+        Ok(writer)
+    }
+
+    /// Writes one row of numbers.
+    pub fn row(&mut self, values: &[f64]) -> anyhow::Result<()> {
+        let mut buffer = number_line(values);
+        buffer.push('\n');
+        self.out.write_all(buffer.as_bytes()).with_context(|| self.context())
+    }
+
+    fn line<'a>(&mut self, cells: impl Iterator<Item = &'a str>) -> anyhow::Result<()> {
+        let mut text = cells.collect::<Vec<_>>().join(",");
+        text.push('\n');
+        self.out.write_all(text.as_bytes()).with_context(|| self.context())
+    }
+
+    /// Flushes what is buffered.
+    pub fn finish(mut self) -> anyhow::Result<()> {
+        self.out.flush().with_context(|| self.context())
+    }
+
+    fn context(&self) -> String {
+        if self.dest == "-" { "cannot write to stdout".to_owned() } else { format!("cannot write {}", self.dest) }
+    }
+}
+
+/// Numbers joined by commas, each in shortest round-trip form.
+fn number_line(values: &[f64]) -> String {
+    use std::fmt::Write as _;
+    let mut line = String::with_capacity(values.len() * 20);
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            line.push(',');
+        }
+        let _ = write!(line, "{v}");
+    }
+    line
+}
+
 /// Writes CSV to `dest` (`-` for stdout): a header line, then one line per row, numbers in full
 /// (shortest round-trip) precision.
 pub fn write_csv(dest: &str, headers: &[&str], rows: &[Vec<f64>]) -> anyhow::Result<()> {
-    let cells: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(f64::to_string).collect()).collect();
-    write_csv_cells(dest, headers, &cells)
+    let mut writer = CsvWriter::create(dest, headers)?;
+    for row in rows {
+        writer.row(row)?;
+    }
+    writer.finish()
 }
 
 /// Writes CSV of ready-made cells (an empty cell for a value that does not exist).
@@ -55,4 +114,9 @@ pub fn print_json(value: &serde_json::Value) -> anyhow::Result<()> {
 /// A number for a table: `—` when absent, else with `digits` significant-looking decimals.
 pub fn cell(value: Option<f64>, decimals: usize) -> String {
     value.map_or_else(|| "—".to_owned(), |v| format!("{v:.decimals$}"))
+}
+
+/// A number as a person reads it in a message: plain, or in exponent form when it is huge or tiny.
+pub fn number(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") }
 }

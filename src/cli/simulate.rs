@@ -6,7 +6,7 @@ use yawlab::export::{TRACE_COLUMNS, trace_row};
 use yawlab::model::{GRAVITY_MPS2, Model, ModelKind, VehicleParams, kmh_to_mps};
 use yawlab::sim::{self, Method, RunOptions, Sample, Tolerances, summarize};
 
-use super::output::{cell, print_table, write_csv, write_csv_cells};
+use super::output::{CsvWriter, cell, number, print_table, write_csv_cells};
 use super::vehicle::at_speed_kmh;
 use super::{InputArgs, VehicleArgs};
 
@@ -37,8 +37,21 @@ pub enum MethodArg {
     Rk4,
 }
 
-/// The most output samples one run may ask for.
+/// The most output samples one run may ask for (CSV is written as it is made, so this bounds time, not
+/// memory: about 2 s and 1.5 GB of CSV).
 const MAX_OUTPUT_SAMPLES: f64 = 10_000_000.0;
+
+/// The most rows of a table for people; more goes to `--csv`.
+const MAX_TABLE_ROWS: usize = 100_000;
+
+/// The most RK4 steps one run may ask for (about a minute of work for the non-linear model).
+const MAX_RK4_STEPS: f64 = 100_000_000.0;
+
+/// The tightest relative tolerance, as MATLAB's ode23 (100 · machine epsilon).
+const MIN_RTOL: f64 = 100.0 * f64::EPSILON;
+
+/// The tightest absolute tolerance, in the states' SI units (m/s, rad/s, m, rad).
+const MIN_ATOL: f64 = 1e-14;
 
 /// The most speeds one sweep may ask for.
 const MAX_SWEEP_SPEEDS: usize = 1_000_000;
@@ -73,15 +86,44 @@ impl RunArgs {
     fn options(&self) -> anyhow::Result<RunOptions> {
         let positive = |name: &str, v: f64, max: f64| -> anyhow::Result<()> {
             if !(v.is_finite() && v > 0.0 && v <= max) {
-                anyhow::bail!("--{name} = {v} is outside the allowed range (0, {max}]");
+                anyhow::bail!("--{name} = {} is outside the allowed range (0, {max}]", number(v));
             }
             Ok(())
         };
         positive("duration", self.duration_s, 3600.0)?;
         positive("output-step", self.output_step_s, self.duration_s)?;
-        positive("rtol", self.rtol, 0.1)?;
-        positive("atol", self.atol, 1.0)?;
+        let within = |name: &str, v: f64, lo: f64, hi: f64| -> anyhow::Result<()> {
+            if !(lo..=hi).contains(&v) {
+                anyhow::bail!("--{name} = {} is outside the allowed range [{lo:e}, {hi}]", number(v));
+            }
+            Ok(())
+        };
+        within("rtol", self.rtol, MIN_RTOL, 0.1)?;
+        within("atol", self.atol, MIN_ATOL, 1.0)?;
         positive("dt", self.dt_s, 0.1)?;
+        if self.method == MethodArg::Rk4 {
+            let steps = self.duration_s / self.dt_s;
+            if steps > MAX_RK4_STEPS {
+                anyhow::bail!(
+                    "--duration {} / --dt {} = {steps:.0} RK4 steps; the allowed range is at most {MAX_RK4_STEPS:e}",
+                    self.duration_s,
+                    self.dt_s
+                );
+            }
+            // Fixed steps land only on multiples of dt: the output must too, or rows would come at other
+            // times than asked.
+            for (name, value) in [("output-step", self.output_step_s), ("duration", self.duration_s)] {
+                let ratio = value / self.dt_s;
+                if (ratio - ratio.round()).abs() > 1e-6 * ratio.max(1.0) {
+                    anyhow::bail!(
+                        "--{name} {value} is not a whole multiple of --dt {}: with rk4 the allowed values are \
+                         multiples of the step (e.g. {})",
+                        self.dt_s,
+                        ratio.round().max(1.0) * self.dt_s
+                    );
+                }
+            }
+        }
         // Keep the output (and the RK4 step count) to what memory and patience allow.
         let samples = self.duration_s / self.output_step_s;
         if samples > MAX_OUTPUT_SAMPLES {
@@ -122,18 +164,41 @@ fn row(s: &Sample) -> Vec<f64> {
 
 /// Runs `simulate`.
 pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
-    let params = at_speed_kmh(&args.vehicle.load()?, args.speed_kmh)?;
+    let params = at_speed_kmh(&args.vehicle.load()?, args.speed_kmh, "--speed")?;
     let input = args.input.build(params.speed_mps)?;
     let options = args.run.options()?;
     let model = Model::new(args.run.model.into(), &params)?;
+    let note = |d: &sim::Divergence| eprintln!("yawlab: note: {d}; output stops there");
+    if let Some(dest) = &args.csv {
+        // Streamed: each sample is written as the integrator produces it.
+        let mut writer = CsvWriter::create(dest, &TRACE_COLUMNS)?;
+        let mut failed = None;
+        let (divergence, _) = sim::run_with(&model, &input, &options, |s| match writer.row(&trace_row(s)) {
+            Ok(()) => sim::Flow::Continue,
+            Err(e) => {
+                failed = Some(e);
+                sim::Flow::Stop
+            }
+        });
+        if let Some(e) = failed {
+            return Err(e);
+        }
+        divergence.iter().for_each(note);
+        return writer.finish();
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let table_rows = (options.duration_s / options.output_step_s).round() as usize + 1;
+    if table_rows > MAX_TABLE_ROWS {
+        anyhow::bail!(
+            "--duration {} / --output-step {} is {table_rows} rows, more than a table for people holds \
+             (at most {MAX_TABLE_ROWS}): write them with --csv FILE",
+            options.duration_s,
+            options.output_step_s
+        );
+    }
     let trajectory = sim::run(&model, &input, &options);
     let rows: Vec<Vec<f64>> = trajectory.samples.iter().map(row).collect();
-    if let Some(d) = &trajectory.divergence {
-        eprintln!("yawlab: note: the car {d}; output stops there");
-    }
-    if let Some(dest) = &args.csv {
-        return write_csv(dest, &TRACE_COLUMNS, &rows);
-    }
+    trajectory.divergence.iter().for_each(note);
     let cells: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|v| format!("{v:.5}")).collect()).collect();
     print_table(&TRACE_COLUMNS, &cells);
     Ok(())
@@ -145,7 +210,7 @@ pub struct SweepArgs {
     #[command(flatten)]
     vehicle: VehicleArgs,
     /// Speeds FROM:TO:N in km/h, N evenly spaced speeds inclusive (e.g. 30:150:5).
-    #[arg(long, value_name = "FROM:TO:N")]
+    #[arg(long, value_name = "FROM:TO:N", allow_hyphen_values = true)]
     speeds: String,
     #[command(flatten)]
     input: InputArgs,
@@ -200,14 +265,17 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     let speeds = parse_speeds(&args.speeds)?;
     let options = args.run.options()?;
     let kind: ModelKind = args.run.model.into();
+    let history = args.input.load_history()?;
     // Validate everything before fanning out, so a bad speed is reported once, clearly.
-    let jobs: Vec<(f64, VehicleParams)> =
-        speeds.iter().map(|&kmh| Ok((kmh, at_speed_kmh(&base, kmh)?))).collect::<anyhow::Result<_>>()?;
+    let jobs: Vec<(f64, VehicleParams)> = speeds
+        .iter()
+        .map(|&kmh| Ok((kmh, at_speed_kmh(&base, kmh, "a speed of --speeds")?)))
+        .collect::<anyhow::Result<_>>()?;
     let rows: Vec<Vec<Option<f64>>> = jobs
         .par_iter()
         .map(|(kmh, params)| -> anyhow::Result<Vec<Option<f64>>> {
             let model = Model::new(kind, params)?;
-            let input = args.input.build(kmh_to_mps(*kmh))?;
+            let input = args.input.build_with(kmh_to_mps(*kmh), history.as_ref())?;
             let s = summarize(&model, &input, &options);
             Ok(vec![
                 Some(*kmh),

@@ -2,7 +2,7 @@
 
 use anyhow::{Context, bail};
 use clap::Args;
-use yawlab::model::{VehicleParams, preset};
+use yawlab::model::{MAX_SPEED_MPS, MIN_SPEED_MPS, VehicleParams, mps_to_kmh, preset};
 
 /// Which vehicle to use.
 #[derive(Debug, Default, Clone, Args)]
@@ -30,9 +30,15 @@ impl VehicleArgs {
     }
 }
 
-/// Parses a speed in km/h into a validated vehicle at that speed.
-pub fn at_speed_kmh(params: &VehicleParams, kmh: f64) -> anyhow::Result<VehicleParams> {
+/// A validated vehicle at `kmh` km/h; `option` names where the speed came from in an error (`--speed`).
+pub fn at_speed_kmh(params: &VehicleParams, kmh: f64, option: &str) -> anyhow::Result<VehicleParams> {
+    let (lo, hi) = (mps_to_kmh(MIN_SPEED_MPS), mps_to_kmh(MAX_SPEED_MPS));
+    if !(kmh.is_finite() && (lo..=hi).contains(&kmh)) {
+        bail!(
+            "{option} {kmh} km/h is outside the allowed range {lo:.0} to {hi:.0} km/h (the model divides by the forward speed)"
+        );
+    }
     let p = params.with_speed_mps(yawlab::model::kmh_to_mps(kmh));
-    p.validate().with_context(|| format!("--speed {kmh} km/h"))?;
+    p.validate().with_context(|| format!("{option} {kmh} km/h"))?;
     Ok(p)
 }

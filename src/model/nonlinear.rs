@@ -30,30 +30,13 @@ impl NonlinearModel {
     /// softens the non-linear car's rear tire too, with the same friction limit.
     pub fn new(params: &VehicleParams) -> Result<Self, ParamError> {
         params.validate()?;
-        let tire = |stiffness: f64, fz: f64, field: &'static str| -> Result<RadtMagicTire, ParamError> {
-            let cc = params.tire.cornering_coefficient_per_deg(fz);
-            let mu = params.tire.friction_coefficient(fz);
-            if cc.is_nan() || cc <= 0.0 {
-                return Err(ParamError {
-                    field,
-                    value: cc,
-                    allowed: "cornering coefficient B3 + C3·Fz > 0 at the tire's static load",
-                });
-            }
-            if mu.is_nan() || mu <= 0.0 {
-                return Err(ParamError {
-                    field,
-                    value: mu,
-                    allowed: "friction coefficient B5 + C5·Fz > 0 at the tire's static load",
-                });
-            }
+        // validate() has checked the tire's coefficients at these loads.
+        let tire = |stiffness: f64, fz: f64| {
             let derived = params.tire.derived_cornering_stiffness_n_per_rad(fz);
-            Ok(RadtMagicTire { params: params.tire.clone(), stiffness_scale: stiffness / derived })
+            RadtMagicTire { params: params.tire.clone(), stiffness_scale: stiffness / derived }
         };
-        let front_tire =
-            tire(params.front_cornering_stiffness_n_per_rad, params.front_tire_load_n(0.0), "tire (front load)")?;
-        let rear_tire =
-            tire(params.rear_cornering_stiffness_n_per_rad, params.rear_tire_load_n(0.0), "tire (rear load)")?;
+        let front_tire = tire(params.front_cornering_stiffness_n_per_rad, params.front_tire_load_n(0.0));
+        let rear_tire = tire(params.rear_cornering_stiffness_n_per_rad, params.rear_tire_load_n(0.0));
         Ok(Self::with_tires(params, front_tire, rear_tire))
     }
 }

@@ -5,6 +5,8 @@
 //! the thesis does, with the unit in the key; they are converted on reading. This module reads and writes
 //! text only: opening files is the caller's job (the core touches no file system).
 
+use std::borrow::Cow;
+
 use serde::{Deserialize, Serialize};
 
 use crate::tire::RadtMagicParams;
@@ -14,6 +16,10 @@ pub const GRAVITY_MPS2: f64 = 9.81;
 
 /// The lowest forward speed the model accepts, m/s (1 km/h). The equations divide by u.
 pub const MIN_SPEED_MPS: f64 = 1.0 / 3.6;
+
+/// The highest forward speed the model accepts, m/s (1000 km/h): far beyond any road vehicle, and low
+/// enough that no figure overflows.
+pub const MAX_SPEED_MPS: f64 = 1000.0 / 3.6;
 
 /// Converts km/h to m/s.
 #[must_use]
@@ -70,7 +76,7 @@ pub struct ParamError {
     /// The rejected value, in the field's own unit.
     pub value: f64,
     /// The allowed range, in words, e.g. `> 0 and finite`.
-    pub allowed: &'static str,
+    pub allowed: Cow<'static, str>,
 }
 
 /// A vehicle file that could not be used.
@@ -88,14 +94,20 @@ pub enum VehicleFileError {
         /// What is wrong there.
         message: String,
     },
-    /// The file parsed but a value is out of range.
-    #[error("{file}: {source}")]
+    /// The file parsed but a value is out of range. Names the key and value as the file has them (a
+    /// stiffness given in N/deg is reported in N/deg) and the key's line.
+    #[error("{file}:{line}: {key} = {value} is outside the allowed range {allowed}")]
     Invalid {
         /// The file's name as the user gave it.
         file: String,
-        /// The rejected field.
-        #[source]
-        source: ParamError,
+        /// 1-based line of the key (of the `[tire]` table, or line 1, when the file does not set it).
+        line: usize,
+        /// The key as the file spells it, e.g. `front_cornering_stiffness_n_per_deg` or `tire.b5`.
+        key: String,
+        /// The value in the key's unit.
+        value: f64,
+        /// The allowed range, in words.
+        allowed: Cow<'static, str>,
     },
 }
 
@@ -162,56 +174,60 @@ impl VehicleParams {
     }
 
     /// Checks every field against what the model can take. The first field out of range is reported
-    /// with its value and the allowed range.
+    /// with its value and the allowed range. The non-linear tire is checked at this car's static loads:
+    /// its cornering and friction coefficients must stay positive there.
     pub fn validate(&self) -> Result<(), ParamError> {
         fn positive(field: &'static str, value: f64) -> Result<(), ParamError> {
             if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(ParamError { field, value, allowed: "> 0 and finite" })
+                Err(ParamError { field, value, allowed: "> 0 and finite".into() })
             }
         }
         fn negative(field: &'static str, value: f64) -> Result<(), ParamError> {
             if value.is_finite() && value < 0.0 {
                 Ok(())
             } else {
-                Err(ParamError { field, value, allowed: "< 0 and finite (SAE sign: a tire's force opposes its slip)" })
+                let allowed = "< 0 and finite (SAE sign: a tire's force opposes its slip)";
+                Err(ParamError { field, value, allowed: allowed.into() })
             }
         }
         fn finite(field: &'static str, value: f64) -> Result<(), ParamError> {
-            if value.is_finite() { Ok(()) } else { Err(ParamError { field, value, allowed: "finite" }) }
+            if value.is_finite() { Ok(()) } else { Err(ParamError { field, value, allowed: "finite".into() }) }
         }
         positive("mass_kg", self.mass_kg)?;
         positive("yaw_inertia_kg_m2", self.yaw_inertia_kg_m2)?;
         let f = self.front_weight_fraction;
         if !(f.is_finite() && f > 0.0 && f < 1.0) {
-            return Err(ParamError { field: "front_weight_fraction", value: f, allowed: "(0, 1)" });
+            return Err(ParamError { field: "front_weight_fraction", value: f, allowed: "(0, 1)".into() });
         }
         positive("wheelbase_m", self.wheelbase_m)?;
         finite("aero_point_from_front_m", self.aero_point_from_front_m)?;
         negative("front_cornering_stiffness_n_per_rad", self.front_cornering_stiffness_n_per_rad)?;
         negative("rear_cornering_stiffness_n_per_rad", self.rear_cornering_stiffness_n_per_rad)?;
         let u = self.speed_mps;
-        if !(u.is_finite() && u >= MIN_SPEED_MPS) {
+        if !(u.is_finite() && (MIN_SPEED_MPS..=MAX_SPEED_MPS).contains(&u)) {
             return Err(ParamError {
                 field: "speed_mps",
                 value: u,
-                allowed: ">= 0.2778 m/s (1 km/h) and finite: the model divides by the forward speed",
+                allowed: "1 to 1000 km/h (0.2778 to 277.8 m/s): the model divides by the forward speed".into(),
             });
         }
         positive("track_width_m", self.track_width_m)?;
-        self.tire.validate()
+        self.tire.validate()?;
+        self.tire.validate_at_loads(&[("front", self.front_tire_load_n(0.0)), ("rear", self.rear_tire_load_n(0.0))])
     }
 
     /// Reads a vehicle from TOML text. `file` names the source in errors. Unknown keys are rejected;
     /// missing keys take the thesis sedan's values; the result is validated.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, VehicleFileError> {
         let raw: VehicleFile = toml::from_str(text).map_err(|e| toml_error(text, file, &e))?;
+        let raw_units = FileUnits::of(&raw);
         let params = raw.into_params().map_err(|(key, message)| {
             let line = text.lines().position(|l| l.trim_start().starts_with(key)).map_or(1, |i| i + 1);
             VehicleFileError::Toml { file: file.to_owned(), line, column: 1, message }
         })?;
-        params.validate().map_err(|source| VehicleFileError::Invalid { file: file.to_owned(), source })?;
+        params.validate().map_err(|e| raw_units.invalid(text, file, e))?;
         Ok(params)
     }
 
@@ -326,6 +342,65 @@ impl VehicleFile {
             tire: self.tire.unwrap_or(d.tire),
         })
     }
+}
+
+/// Which unit the file gave the two-unit quantities in, so an error can speak the file's language.
+struct FileUnits {
+    front_in_deg: bool,
+    rear_in_deg: bool,
+    speed_in_kmh: bool,
+}
+
+impl FileUnits {
+    fn of(file: &VehicleFile) -> Self {
+        Self {
+            front_in_deg: file.front_cornering_stiffness_n_per_rad.is_none(),
+            rear_in_deg: file.rear_cornering_stiffness_n_per_rad.is_none(),
+            speed_in_kmh: file.speed_mps.is_none(),
+        }
+    }
+
+    /// `error` (on the SI field) as the file has it: key, value in the key's unit, the key's line.
+    fn invalid(&self, text: &str, file: &str, error: ParamError) -> VehicleFileError {
+        let (key, value) = match error.field {
+            "front_cornering_stiffness_n_per_rad" if self.front_in_deg => {
+                ("front_cornering_stiffness_n_per_deg", error.value / DEG_PER_RAD)
+            }
+            "rear_cornering_stiffness_n_per_rad" if self.rear_in_deg => {
+                ("rear_cornering_stiffness_n_per_deg", error.value / DEG_PER_RAD)
+            }
+            "speed_mps" if self.speed_in_kmh => ("speed_kmh", mps_to_kmh(error.value)),
+            field => (field, error.value),
+        };
+        let line = key_line(text, key).unwrap_or(1);
+        VehicleFileError::Invalid { file: file.to_owned(), line, key: key.to_owned(), value, allowed: error.allowed }
+    }
+}
+
+/// The 1-based line where `key` (`name` or `table.name`) is set in a TOML text: `name = …` at the top
+/// level or inside `[table]`, or the dotted `table.name = …`. For a key the file does not set, the line of
+/// its table's header, if any.
+fn key_line(text: &str, key: &str) -> Option<usize> {
+    let (table, name) = key.rsplit_once('.').map_or(("", key), |(t, n)| (t, n));
+    let mut current = String::new();
+    let mut header = None;
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if let Some(inner) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
+            current = inner.trim().to_owned();
+            if current == table {
+                header = Some(i + 1);
+            }
+            continue;
+        }
+        let Some((lhs, _)) = line.split_once('=') else { continue };
+        let lhs: String = lhs.chars().filter(|c| !c.is_whitespace()).collect();
+        let full = if current.is_empty() { lhs } else { format!("{current}.{lhs}") };
+        if full == key || (table.is_empty() && current.is_empty() && full == name) {
+            return Some(i + 1);
+        }
+    }
+    header
 }
 
 /// Turns a TOML error into one naming the file, line and column.

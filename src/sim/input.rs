@@ -150,6 +150,20 @@ pub enum HistoryError {
         /// The time on the row before.
         previous: f64,
     },
+    /// A steer angle beyond a quarter turn either way.
+    #[error(
+        "{file}:{line}: field `{field}` = {value} is outside the allowed range [-90, 90] degrees ([-π/2, π/2] rad)"
+    )]
+    SteerOutOfRange {
+        /// The file's name as given.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The steer column's name.
+        field: String,
+        /// The value found, in the column's unit.
+        value: f64,
+    },
     /// The header names no unit for the steer column.
     #[error("{file}:1: steer column `{header}` must say its unit: `steer_deg` or `steer_rad`")]
     Unit {
@@ -218,6 +232,14 @@ impl SteerHistory {
             };
             let t = parse(fields[0], &names.0)?;
             let steer = parse(fields[1], &names.1)?;
+            if (steer * per_unit).abs() > std::f64::consts::FRAC_PI_2 {
+                return Err(HistoryError::SteerOutOfRange {
+                    file: file.to_owned(),
+                    line,
+                    field: names.1.clone(),
+                    value: steer,
+                });
+            }
             if let Some(&previous) = t_s.last()
                 && t <= previous
             {

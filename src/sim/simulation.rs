@@ -85,7 +85,14 @@ impl std::fmt::Display for Divergence {
             DivergenceReason::YawRate => "yaw rate passed 720 deg/s (the car spins up without bound)",
             DivergenceReason::LateralSpeed => "lateral speed passed 20 times the forward speed",
             DivergenceReason::NotFinite => "the state became infinite",
-            DivergenceReason::StepTooSmall => "the integrator's step size collapsed",
+            DivergenceReason::StepTooSmall => {
+                return write!(
+                    f,
+                    "integration stopped at t = {:.3} s: the adaptive step fell to round-off (tolerances tighter than \
+                     double precision allows, or a state growing without bound)",
+                    self.t_s
+                );
+            }
         };
         write!(f, "diverged at t = {:.3} s: {what}", self.t_s)
     }

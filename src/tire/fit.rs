@@ -104,5 +104,11 @@ pub fn fit_magic_formula(t: &[f64], y: &[f64], start: MagicFormula) -> Result<Ma
     // The crate's objective is ½·Σe².
     #[allow(clippy::cast_precision_loss)]
     let rms_error = (2.0 * report.objective_function / n as f64).sqrt();
+    let curve = problem.curve();
+    if !(rms_error.is_finite() && [curve.b, curve.c, curve.d, curve.e].iter().all(|x| x.is_finite())) {
+        return Err(FitError::NoConvergence(format!(
+            "the fit ended on a non-finite result (rms error {rms_error}; the points' scale is beyond double precision?)"
+        )));
+    }
     Ok(MagicFit { curve: problem.curve(), rms_error, evaluations: report.number_of_evaluations })
 }

@@ -53,9 +53,10 @@ impl MagicFormula {
     }
 }
 
-/// The coefficients of Radt's non-dimensional tire model. Defaults are the thesis' Table 3.1.
+/// The coefficients of Radt's non-dimensional tire model. Defaults are the thesis' Table 3.1; a file's
+/// `[tire]` table may set only some of them.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct RadtMagicParams {
     /// Magic Formula stiffness factor B1 of the normalised curve. Default 0.5835.
     pub b1: f64,
@@ -138,11 +139,51 @@ impl RadtMagicParams {
         ];
         for (field, value) in fields {
             if !value.is_finite() {
-                return Err(ParamError { field, value, allowed: "finite" });
+                return Err(ParamError { field, value, allowed: "finite".into() });
             }
         }
-        if self.b1 <= 0.0 {
-            return Err(ParamError { field: "tire.b1", value: self.b1, allowed: "> 0" });
+        // The curve's initial slope is B·C·D: a zero factor would leave the tire with no stiffness.
+        for (field, value) in [("tire.b1", self.b1), ("tire.c1", self.c1), ("tire.d1", self.d1)] {
+            if value <= 0.0 {
+                return Err(ParamError {
+                    field, value, allowed: "> 0 (the curve's initial slope is B1·C1·D1)".into()
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that at each named static load (N) the cornering coefficient B3 + C3·Fz and the friction
+    /// coefficient B5 + C5·Fz are positive, as a tire needs. The error names the constant term (`tire.b3_per_deg`
+    /// or `tire.b5`) and says at which load and what the coefficient came to.
+    pub fn validate_at_loads(&self, loads_n: &[(&str, f64)]) -> Result<(), ParamError> {
+        for &(axle, fz) in loads_n {
+            let cc = self.cornering_coefficient_per_deg(fz);
+            if cc.is_nan() || cc <= 0.0 {
+                return Err(ParamError {
+                    field: "tire.b3_per_deg",
+                    value: self.b3_per_deg,
+                    allowed: format!(
+                        "with tire.c3_per_deg_per_n = {}: B3 + C3·Fz > 0 at the {axle} tire's static load \
+                         Fz = {fz:.1} N (it is {cc:.4} 1/deg)",
+                        self.c3_per_deg_per_n
+                    )
+                    .into(),
+                });
+            }
+            let mu = self.friction_coefficient(fz);
+            if mu.is_nan() || mu <= 0.0 {
+                return Err(ParamError {
+                    field: "tire.b5",
+                    value: self.b5,
+                    allowed: format!(
+                        "with tire.c5_per_n = {}: friction coefficient B5 + C5·Fz > 0 at the {axle} tire's static \
+                         load Fz = {fz:.1} N (it is {mu:.4})",
+                        self.c5_per_n
+                    )
+                    .into(),
+                });
+            }
         }
         Ok(())
     }
