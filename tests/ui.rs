@@ -124,11 +124,11 @@ fn snapshot_slalom() {
     if !gpu_or_skip("snapshot_slalom") {
         return;
     }
-    let params = Settings::default().params.with_speed_mps(kmh_to_mps(50.0));
-    let settings = Settings { params, input: InputSettings::slalom(4.0), ..Settings::default() };
-    let mut h = harness(app_at(settings, 8.0));
+    let params = Settings::default().params.with_speed_mps(kmh_to_mps(40.0));
+    let settings = Settings { params, input: InputSettings::slalom(6.0), ..Settings::default() };
+    let mut h = harness(app_at(settings, 10.0));
     h.run();
-    h.snapshot("thesis_sedan_slalom_50_kmh");
+    h.snapshot("thesis_sedan_slalom_40_kmh");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -488,9 +488,17 @@ fn typing_nan_or_a_huge_speed_never_reaches_the_core() {
     }
     let mut h = harness(app_at(Settings::default(), 0.5));
     h.run();
-    // egui clamps what is typed to the slider's range (it takes "nan" to the top of it); nothing typed
-    // may leave the settings non-finite or out of range.
-    for (text, expected_kmh) in [("nan", None), ("1e9", Some(250.0)), ("-40", Some(5.0)), ("123.4", Some(123.4))] {
+    // What is not a finite number is refused and the speed stays; a number is clamped to the slider's
+    // range. Nothing typed may leave the settings non-finite or out of range.
+    let typed = [
+        ("nan", Some(100.0)),
+        ("inf", Some(100.0)),
+        ("1e9", Some(250.0)),
+        ("nan", Some(250.0)),
+        ("-40", Some(5.0)),
+        ("123.4", Some(123.4)),
+    ];
+    for (text, expected_kmh) in typed {
         // Focusing the value box opens its editor with the text selected; typing replaces it.
         h.get_by_role_and_label(egui::Role::SpinButton, "speed").focus();
         h.run();

@@ -238,7 +238,7 @@ pub struct ArrowScales {
 
 impl Default for ArrowScales {
     fn default() -> Self {
-        Self { force_n_per_m: 2000.0, speed_mps_per_m: 5.0 }
+        Self { force_n_per_m: 2000.0, speed_mps_per_m: 10.0 }
     }
 }
 
@@ -339,6 +339,10 @@ pub fn tessellate(scene: &TopDownScene, viewport_size_px: [f32; 2], out: &mut Ve
     for trail in &scene.trails {
         trail_lines(&mut mesh, &view, trail);
     }
+    for car in &scene.cars {
+        car_body(&mut mesh, &view, car);
+    }
+    // Cones over the cars, so a cone the car runs over shows on its body instead of vanishing under it.
     for &cone in &scene.cones {
         let centre = view.local(cone);
         if view.contains(centre, 1.0) {
@@ -346,9 +350,6 @@ pub fn tessellate(scene: &TopDownScene, viewport_size_px: [f32; 2], out: &mut Ve
             mesh.disc(centre, radius + mesh.metres_per_px, rgba8(palette::CONE_RING));
             mesh.disc(centre, radius, rgba8(palette::CONE));
         }
-    }
-    for car in &scene.cars {
-        car_body(&mut mesh, &view, car);
     }
     if scene.axle_arrows {
         for car in &scene.cars {

@@ -19,6 +19,11 @@ pub enum SteerShape {
     RampSquare,
     /// δ0 sin(2π (t − t0)/ts) for t ≥ t0.
     Sine,
+    /// The slalom's sine: as [`Self::Sine`], but the first half-cycle at half the magnitude, as a driver
+    /// enters a slalom. A plain sine from rest leaves the heading's mean turned by r/δ · δ0 / ω (14° at
+    /// 40 km/h for 6° of steer through 18 m cones); the half-size first swing cancels it, so the car
+    /// weaves about its starting line. Not one of the thesis' profiles.
+    SlalomSine,
 }
 
 impl SteerShape {
@@ -33,6 +38,7 @@ impl SteerShape {
             Self::RampStep => "ramp-step",
             Self::RampSquare => "ramp-square",
             Self::Sine => "sine",
+            Self::SlalomSine => "slalom-sine",
         }
     }
 }
@@ -90,6 +96,10 @@ impl SteerProfile {
                 }
             }
             SteerShape::Sine => d0 * (TAU * (t_s - t0) / self.period_s).sin(),
+            SteerShape::SlalomSine => {
+                let wave = d0 * (TAU * (t_s - t0) / self.period_s).sin();
+                if t_s < t0 + 0.5 * self.period_s { 0.5 * wave } else { wave }
+            }
         }
     }
 
@@ -98,6 +108,8 @@ impl SteerProfile {
         out.push(t0);
         match self.shape {
             SteerShape::Step | SteerShape::Sine => {}
+            // Where the half-size first swing meets the full ones, the slope jumps.
+            SteerShape::SlalomSine => out.push(t0 + 0.5 * self.period_s),
             SteerShape::RampStep => out.push(t0 + tr),
             SteerShape::RampSquare => out.extend([t0 + tr, t0 + tr + td, t0 + 2.0 * tr + td]),
         }
@@ -387,7 +399,11 @@ impl InputSpec {
     #[must_use]
     pub fn sine_frequency_hz(&self) -> Option<f64> {
         self.components.iter().find_map(|c| match c {
-            InputComponent::Steer(p) if p.shape == SteerShape::Sine && p.period_s > 0.0 => Some(1.0 / p.period_s),
+            InputComponent::Steer(p)
+                if matches!(p.shape, SteerShape::Sine | SteerShape::SlalomSine) && p.period_s > 0.0 =>
+            {
+                Some(1.0 / p.period_s)
+            }
             _ => None,
         })
     }

@@ -2,9 +2,10 @@
 //! cone per half period. The thesis motivates its frequency response with exactly this test (section
 //! 4.5.26).
 //!
-//! Where the cones stand is computed from the car's own path: a sine steer started from rest leaves the
-//! car with a mean heading (the heading is the integral of a yaw rate that starts in phase with the steer),
-//! so the cones are put on the car's mean line over its last whole period, at the path's extremes of
+//! The steer is [`SteerShape::SlalomSine`]: a plain sine from rest would leave the car with a mean
+//! heading (the heading is the integral of a yaw rate that starts in phase with the steer); its half-size
+//! first swing, as a driver enters a slalom, keeps the weave about the starting line. The cones are still
+//! placed from the car's own path: on its mean line over its last whole period, at the path's extremes of
 //! lateral offset from that line, `spacing` apart.
 
 use super::{InputSpec, Method, RunOptions, SteerProfile, SteerShape, run};
@@ -23,7 +24,7 @@ pub fn slalom_steer(magnitude_rad: f64, spacing_m: f64, speed_mps: f64, start_s:
         period_s: 1.0 / slalom_frequency_hz(spacing_m, speed_mps),
         magnitude_rad,
         start_s,
-        ..SteerProfile::thesis(SteerShape::Sine)
+        ..SteerProfile::thesis(SteerShape::SlalomSine)
     }
 }
 

@@ -721,7 +721,8 @@ impl YawlabApp {
                     .logarithmic(true)
                     .text("time scale")
                     .suffix("×")
-                    .fixed_decimals(2),
+                    .fixed_decimals(2)
+                    .custom_parser(super::controls::finite_number),
             )
             .on_hover_text("Simulated seconds per wall-clock second.");
             ui.label(RichText::new(format!("t = {:.3} s", self.time_s())).monospace())
@@ -884,12 +885,14 @@ fn pick<'a>(kind: ModelKind, linear: &'a History, nonlinear: &'a History) -> &'a
     }
 }
 
-/// The slalom preset's speed, km/h. 18 m cones are a 50–65 km/h test; at 50 km/h the steer frequency is
-/// 0.39 Hz and weaving about ±1 m around the cones takes about 0.6 g.
-pub const SLALOM_SPEED_KMH: f64 = 50.0;
+/// The slalom preset's speed, km/h. The weave through cones `s` apart is about δ0·s²/(π²·L) whatever
+/// the speed (at low frequency), while the lateral acceleration it takes grows with V²: at 40 km/h the
+/// steer frequency is 0.31 Hz and the preset's weave takes 0.53 g, where the linear model still holds.
+pub const SLALOM_SPEED_KMH: f64 = 40.0;
 
-/// The slalom preset's steer magnitude, degrees: about ±1 m of weave for the thesis sedan at 50 km/h.
-pub const SLALOM_MAGNITUDE_DEG: f64 = 4.0;
+/// The slalom preset's steer magnitude, degrees: ±1.4 m of weave for the thesis sedan through 18 m
+/// cones, so its 1.85 m wide body clears each 0.18 m cone by about 0.3 m.
+pub const SLALOM_MAGNITUDE_DEG: f64 = 6.0;
 
 /// The live run for some settings, at their time scale and pause state.
 fn live_run(settings: &Settings) -> Result<LiveRun, ParamError> {

@@ -41,7 +41,13 @@ fn range((lo, hi): (f64, f64)) -> std::ops::RangeInclusive<f64> {
 /// A slider over `value` in `range` that clamps and rounds only what the user enters: a value from a
 /// preset or file is shown and kept exactly, even outside the range.
 fn slider(value: &mut f64, range: std::ops::RangeInclusive<f64>) -> Slider<'_> {
-    Slider::new(value, range).clamping(SliderClamping::Edits)
+    Slider::new(value, range).clamping(SliderClamping::Edits).custom_parser(finite_number)
+}
+
+/// What a value box accepts: a finite number. Anything else ("nan", "inf", "abc") is refused and the
+/// value stays as it was, where egui's own parser would take "nan" to the top of the range.
+pub(crate) fn finite_number(text: &str) -> Option<f64> {
+    text.trim().parse::<f64>().ok().filter(|v| v.is_finite())
 }
 
 /// Vehicle presets and the vehicle's sliders.
@@ -92,7 +98,8 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
         .text("speed")
         .suffix(" km/h")
         .fixed_decimals(1)
-        .clamping(SliderClamping::Edits),
+        .clamping(SliderClamping::Edits)
+        .custom_parser(finite_number),
     );
     // The rail is the slider's first `slider_width` points; its value box and label follow.
     let rail = egui::Rect::from_min_size(speed.rect.min, egui::vec2(ui.spacing().slider_width, speed.rect.height()));
@@ -120,7 +127,8 @@ pub fn vehicle_ui(ui: &mut Ui, settings: &mut Settings, preset_choice: &mut Stri
         .text("front weight")
         .suffix(" %")
         .fixed_decimals(1)
-        .clamping(SliderClamping::Edits),
+        .clamping(SliderClamping::Edits)
+        .custom_parser(finite_number),
     )
     .on_hover_text(
         "Fraction f of the weight on the front axle. The centre of gravity is a = (1 − f)·L behind the front axle.",
@@ -156,7 +164,8 @@ fn stiffness_ui(ui: &mut Ui, stiffness_n_per_rad: &mut f64, label: &str, axle: &
         .text(label)
         .suffix(" N/deg")
         .fixed_decimals(1)
-        .clamping(SliderClamping::Edits),
+        .clamping(SliderClamping::Edits)
+        .custom_parser(finite_number),
     )
     .on_hover_text(format!(
         "Cornering stiffness of ONE {axle} tire, as a positive magnitude in N per degree of slip. In SAE signs it is \

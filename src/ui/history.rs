@@ -83,8 +83,11 @@ impl History {
 
     /// Reduces `value` over `from_s..=to_s` to at most two points per pixel column (`columns` of
     /// them): each column's minimum and maximum, in the order they occurred, so a line through them
-    /// covers every pixel the full-rate line would. Points are `[t_s, value]`, appended to `out`
-    /// (cleared first). Non-finite values are skipped.
+    /// covers every pixel the full-rate line would. Both points sit at the column's centre time: a
+    /// steep stretch then draws as one vertical stroke per column joined to the next a pixel away,
+    /// where the samples' own times would leave sub-pixel segments between columns, whose joins the
+    /// tessellator's feathering renders as gaps (a solid steep line drawn dashed). Points are
+    /// `[t_s, value]`, appended to `out` (cleared first). Non-finite values are skipped.
     pub fn decimate(
         &self,
         from_s: f64,
@@ -102,11 +105,13 @@ impl History {
         let per_s = columns as f64 / span;
         let mut column = usize::MAX;
         let (mut lo, mut hi) = ([0.0; 2], [0.0; 2]);
-        let flush = |lo: [f64; 2], hi: [f64; 2], out: &mut Vec<[f64; 2]>| {
-            let (first, second) = if lo[0] <= hi[0] { (lo, hi) } else { (hi, lo) };
-            out.push(first);
+        let flush = |column: usize, lo: [f64; 2], hi: [f64; 2], out: &mut Vec<[f64; 2]>| {
+            #[allow(clippy::cast_precision_loss)]
+            let centre_s = from_s + (column as f64 + 0.5) / per_s;
+            let (first, second) = if lo[0] <= hi[0] { (lo[1], hi[1]) } else { (hi[1], lo[1]) };
+            out.push([centre_s, first]);
             if second != first {
-                out.push(second);
+                out.push([centre_s, second]);
             }
         };
         for s in self.samples.range(self.window(from_s, to_s)) {
@@ -118,7 +123,7 @@ impl History {
             let c = (((s.t_s - from_s) * per_s) as usize).min(columns - 1);
             if c != column {
                 if column != usize::MAX {
-                    flush(lo, hi, out);
+                    flush(column, lo, hi, out);
                 }
                 column = c;
                 lo = [s.t_s, v];
@@ -130,7 +135,7 @@ impl History {
             }
         }
         if column != usize::MAX {
-            flush(lo, hi, out);
+            flush(column, lo, hi, out);
         }
     }
 

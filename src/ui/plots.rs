@@ -122,6 +122,10 @@ pub struct Series<'a> {
     pub history: &'a History,
 }
 
+/// The y axis's width on every plot, points: wide enough for any tick label and the axis title, so
+/// stacked plots share their time (or frequency) axis pixel for pixel.
+const AXIS_WIDTH_PT: f32 = 64.0;
+
 /// The time plots, stacked, sharing a scrolling time axis that ends at the newest sample.
 pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<'_>]) {
     ui.horizontal_wrapped(|ui| {
@@ -178,9 +182,10 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
             .allow_scroll(false)
             .allow_boxed_zoom(false)
             .allow_double_click_reset(false)
+            .link_cursor(egui::Id::unique("time plots"), [true, false])
             .show_axes([last, true])
             .y_axis_label(channel.label())
-            .y_axis_min_width(44.0)
+            .y_axis_min_width(AXIS_WIDTH_PT)
             .x_axis_label(if last { "t (s)" } else { "" })
             .x_grid_spacer(time_grid(window))
             .y_grid_spacer(value_grid)
@@ -356,7 +361,7 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
         if let Some(wn) = figures.speed.natural_frequency_radps {
             let f = wn / std::f64::consts::TAU;
             plot_ui.vline(
-                VLine::new(format!("ωn {f:.2} Hz"), f.log10())
+                VLine::new(format!("ωn {wn:.2} rad/s = {f:.2} Hz"), f.log10())
                     .color(Color32::from_gray(120))
                     .style(LineStyle::Dashed { length: 6.0 }),
             );
@@ -371,11 +376,13 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
         .legend(Legend::default().position(egui_plot::Corner::RightTop))
         .x_grid_spacer(log_grid)
         .x_axis_formatter(decade_label)
+        .link_axis(egui::Id::unique("bode frequency"), [true, false])
+        .link_cursor(egui::Id::unique("bode frequency"), [true, false])
         .show_axes([false, true])
         .y_axis_label(gain_label)
         .y_grid_spacer(value_grid)
         .y_axis_formatter(tick_label)
-        .y_axis_min_width(44.0)
+        .y_axis_min_width(AXIS_WIDTH_PT)
         .default_x_bounds(x_bounds.0, x_bounds.1)
         .label_formatter(|hover| log_f_label(hover, "gain", 4))
         .show(ui, |plot_ui| {
@@ -399,8 +406,10 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
         .x_grid_spacer(log_grid)
         .x_axis_formatter(decade_label)
         .x_axis_label("frequency (Hz)")
+        .link_axis(egui::Id::unique("bode frequency"), [true, false])
+        .link_cursor(egui::Id::unique("bode frequency"), [true, false])
         .y_axis_label("phase (deg)")
-        .y_axis_min_width(44.0)
+        .y_axis_min_width(AXIS_WIDTH_PT)
         .default_x_bounds(x_bounds.0, x_bounds.1)
         .y_grid_spacer(egui_plot::uniform_grid_spacer(|_| [15.0, 45.0, 90.0]))
         .label_formatter(|hover| log_f_label(hover, "phase (deg)", 1))
@@ -475,7 +484,7 @@ pub fn pole_zero_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures)
         .y_grid_spacer(value_grid)
         .y_axis_formatter(tick_label)
         .y_axis_label("Im s (rad/s)")
-        .y_axis_min_width(44.0)
+        .y_axis_min_width(AXIS_WIDTH_PT)
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .label_formatter(|hover| match hover {
             HoverPosition::NearDataPoint { plot_name, position, .. } if !plot_name.is_empty() => {
@@ -490,15 +499,15 @@ pub fn pole_zero_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures)
             for line in locus {
                 plot_ui.line(
                     Line::new("poles, 5–250 km/h", line)
-                        .color(Color32::from_rgba_unmultiplied(120, 120, 160, 110))
-                        .width(1.0),
+                        .color(Color32::from_rgba_unmultiplied(150, 80, 210, 170))
+                        .width(2.5),
                 );
             }
             plot_ui.points(
-                Points::new("poles", to_points(poles)).shape(MarkerShape::Cross).radius(7.0).color(pole_colour),
+                Points::new("poles (×)", to_points(poles)).shape(MarkerShape::Cross).radius(7.0).color(pole_colour),
             );
             plot_ui.points(
-                Points::new(format!("zeros of {}", state.pz_tf.label()), to_points(zeros))
+                Points::new(format!("zeros of {} (o)", state.pz_tf.label()), to_points(zeros))
                     .shape(MarkerShape::Circle)
                     .filled(false)
                     .radius(6.0)

@@ -10,6 +10,9 @@ use crate::analysis::SteerCharacter;
 use super::figures::Figures;
 use super::format::{self, deg, kmh, number};
 
+/// Below this |Kus| (deg/g) the word gets "slight": a car within half a degree per g of neutral.
+const SLIGHT_DEG_PER_G: f64 = 0.5;
+
 /// Green for "stable", red for "unstable".
 const STABLE_GREEN: Color32 = Color32::from_rgb(0, 120, 40);
 const UNSTABLE_RED: Color32 = Color32::from_rgb(200, 0, 0);
@@ -48,11 +51,17 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
 
     egui::Grid::new("handling figures").num_columns(2).show(ui, |ui| {
         let kus_deg_per_g = deg(h.understeer_gradient_rad_per_g);
+        // The sign decides the word; a gradient this small is, to a driver, all but neutral.
         let word = h.character.word();
+        let word = if kus_deg_per_g.abs() < SLIGHT_DEG_PER_G && h.character != SteerCharacter::Neutral {
+            format!("slight {word}")
+        } else {
+            word.to_owned()
+        };
         row(
             ui,
             "understeer gradient",
-            format!("{} ({word})", format::finite(kus_deg_per_g, 2, "deg/g")),
+            format!("{} ({word})", format::finite(kus_deg_per_g, 3, "deg/g")),
             "Kus = (a·Cf − b·Cr)·m·g / (L·Cf·Cr): extra steer per g of lateral acceleration beyond the Ackermann steer L/R. Positive understeers, negative oversteers.",
         );
         row(
@@ -87,11 +96,14 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
             format::finite(h.static_margin * 100.0, 1, "% of L"),
             "(b·Cr − a·Cf) / (L·(Cf + Cr)): how far the neutral steer point lies behind the centre of gravity.",
         );
-        let wn_hz = s.natural_frequency_radps.map(|w| w / std::f64::consts::TAU);
+        let wn = s.natural_frequency_radps.map_or_else(
+            || format::ABSENT.to_owned(),
+            |w| format!("{w:.2} rad/s ({:.3} Hz)", w / std::f64::consts::TAU),
+        );
         row(
             ui,
             "natural frequency ωn",
-            number(wn_hz, 3, "Hz"),
+            wn,
             "Undamped natural frequency of the yaw/sideslip mode at this speed (— where a pole is real and positive or zero).",
         );
         row(ui, "damping ratio ζ", number(s.damping_ratio, 3, ""), "Damping ratio of the yaw/sideslip mode at this speed.");
@@ -110,7 +122,14 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
     let g = &figures.gains.steer;
     // Per rad of steer in the core; per degree here. Angles and rates per angle read the same in degrees.
     let per_deg = 1f64.to_radians();
+    let stable_gains = figures.gains.stable;
+    if !stable_gains {
+        ui.colored_label(UNSTABLE_RED, "unstable: the car never settles here; these are the equilibrium's values");
+    }
     egui::Grid::new("steady-state gains").num_columns(2).show(ui, |ui| {
+        if !stable_gains {
+            ui.style_mut().visuals.override_text_color = Some(Color32::from_gray(150));
+        }
         row(ui, "β/δ", number(g.sideslip_rad, 3, "deg/deg"), "Sideslip angle per degree of steer.");
         row(ui, "r/δ", number(g.yaw_rate_radps, 3, "(deg/s)/deg"), "Yaw rate per degree of steer.");
         row(
@@ -128,7 +147,4 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
             "Radius of the steady turn for 1 degree of steer.",
         );
     });
-    if !figures.gains.stable {
-        ui.colored_label(UNSTABLE_RED, "(gains of an unstable equilibrium the car never reaches)");
-    }
 }

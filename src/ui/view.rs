@@ -21,8 +21,9 @@ use super::history::History;
 const TRAIL_STRIDE: usize = 5;
 
 /// When following, the view zooms out to keep every car in sight, but at most this much beyond the
-/// user's zoom; past that it follows the cars still running.
-const MAX_FIT_ZOOM_OUT: f64 = 4.0;
+/// user's zoom (further, a car shrinks to a few pixels under its arrows); past that it follows the cars
+/// still running.
+const MAX_FIT_ZOOM_OUT: f64 = 2.0;
 
 /// Margin kept around the cars when fitting them in the view, px.
 const FIT_MARGIN_PX: f64 = 60.0;
@@ -115,7 +116,7 @@ pub struct CarInput<'a> {
 }
 
 /// Axle speeds beyond this multiple of the forward speed are drawn at it (the direction stays exact).
-const MAX_DRAWN_SPEED_RATIO: f64 = 2.0;
+const MAX_DRAWN_SPEED_RATIO: f64 = 1.5;
 
 /// Axle forces beyond this many g of the axle's static load are drawn at it.
 const MAX_DRAWN_FORCE_G: f64 = 1.5;
@@ -274,8 +275,12 @@ pub fn top_down_ui(
 
     let scene = build_scene(&ViewState { camera, ..*state }, params, cars, cones);
     let painter = ui.painter_at(rect);
+    let arrow_scales = scene.arrows;
     painter.add(top_down_callback(ui.scope_id().with("top-down"), rect, scene));
     scale_bar_ui(&painter, &camera, rect);
+    if state.axle_arrows {
+        arrow_scale_ui(&painter, rect, &arrow_scales);
+    }
     legend_ui(&painter, rect, overlay);
     let mut y = rect.top() + 8.0;
     for warning in &overlay.warnings {
@@ -301,6 +306,19 @@ fn scale_bar_ui(painter: &egui::Painter, camera: &Camera, rect: Rect) {
         painter.line_segment([end, end - vec2(0.0, 6.0)], Stroke::new(2.0, ink));
     }
     painter.text(left - vec2(0.0, 8.0), Align2::LEFT_BOTTOM, bar.label, FontId::proportional(13.0), ink);
+}
+
+/// What an arrow's length means, at the bottom right.
+fn arrow_scale_ui(painter: &egui::Painter, rect: Rect, scales: &ArrowScales) {
+    let text = format!(
+        "arrows: 1 m = {:.0} m/s (green), {:.1} kN (red)\ncapped at {MAX_DRAWN_SPEED_RATIO}·u and {MAX_DRAWN_FORCE_G} g of axle load",
+        scales.speed_mps_per_m,
+        scales.force_n_per_m / 1000.0
+    );
+    let galley = painter.layout(text, FontId::proportional(11.0), Color32::from_gray(60), f32::INFINITY);
+    let at = rect.right_bottom() - vec2(galley.size().x + 10.0, galley.size().y + 8.0);
+    painter.rect_filled(Rect::from_min_size(at, galley.size()).expand(3.0), 3.0, Color32::from_white_alpha(200));
+    painter.galley(at, galley, Color32::from_gray(60));
 }
 
 /// Which colour is which model, at the top right.
