@@ -84,6 +84,6 @@ fn default_command() -> anyhow::Result<()> {
 #[cfg(not(feature = "gui"))]
 fn default_command() -> anyhow::Result<()> {
     eprintln!("yawlab was built without the `gui` feature; the headless commands are:");
-    eprintln!("  yawlab metrics | bode | simulate | sweep | fit   (see `yawlab --help`)");
+    eprintln!("  yawlab metrics | bode | simulate | sweep | fit | tire | screenshot   (see `yawlab --help`)");
     metrics::run(&metrics::MetricsArgs::default())
 }
