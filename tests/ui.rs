@@ -553,6 +553,8 @@ fn without_a_display_the_window_command_names_the_headless_commands() {
         .unwrap();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("yawlab metrics | bode | simulate | sweep | screenshot"), "{err}");
+    for command in ["metrics", "bode", "simulate", "sweep", "fit", "tire", "screenshot"] {
+        assert!(err.contains(&format!("| {command}")) || err.contains(&format!("yawlab {command}")), "{err}");
+    }
     assert!(!err.contains("panicked"), "{err}");
 }

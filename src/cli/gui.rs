@@ -13,8 +13,7 @@ use super::inputs::InputKind as CliInput;
 use super::vehicle::at_speed_kmh;
 use super::{InputArgs, VehicleArgs};
 
-/// The headless commands, for the message shown when no window can be opened.
-const HEADLESS: &str = "yawlab metrics | bode | simulate | sweep | fit | tire | screenshot";
+use super::HEADLESS;
 
 /// Options of the visualiser.
 #[derive(Debug, Default, Args)]

@@ -81,9 +81,16 @@ fn default_command() -> anyhow::Result<()> {
     gui::run(&gui::GuiArgs::default())
 }
 
+/// The commands that need no window (`screenshot` renders off-screen, so it needs the `gui` feature).
+const HEADLESS: &str = if cfg!(feature = "gui") {
+    "yawlab metrics | bode | simulate | sweep | fit | tire | screenshot"
+} else {
+    "yawlab metrics | bode | simulate | sweep | fit | tire"
+};
+
 #[cfg(not(feature = "gui"))]
 fn default_command() -> anyhow::Result<()> {
     eprintln!("yawlab was built without the `gui` feature; the headless commands are:");
-    eprintln!("  yawlab metrics | bode | simulate | sweep | fit | tire | screenshot   (see `yawlab --help`)");
+    eprintln!("  {HEADLESS}   (see `yawlab --help`)");
     metrics::run(&metrics::MetricsArgs::default())
 }
