@@ -87,16 +87,17 @@ const COMMON_FLAGS = [
 //   and logs a warning that this fallback will go.);
 // - it passes its own --enable-features=...; Chromium keeps only the last --enable-features, so in
 //   the WebGPU mode ours (Vulkan) replaces Playwright's list. Screenshots still work.
+// WebGPU on SwiftShader's Vulkan (CPU); ANGLE on Vulkan too, so both APIs share one device.
+const WEBGPU_FLAGS = [
+  "--enable-unsafe-webgpu",
+  "--use-webgpu-adapter=swiftshader",
+  "--enable-features=Vulkan",
+  "--use-vulkan=swiftshader",
+  "--use-angle=vulkan",
+];
 const MODES = {
-  // WebGPU on SwiftShader's Vulkan (CPU); ANGLE on Vulkan too, so both APIs share one device.
   webgpu: {
-    flags: [
-      "--enable-unsafe-webgpu",
-      "--use-webgpu-adapter=swiftshader",
-      "--enable-features=Vulkan",
-      "--use-vulkan=swiftshader",
-      "--use-angle=vulkan",
-    ],
+    flags: WEBGPU_FLAGS,
     backend: "BrowserWebGpu",
   },
   // No WebGPU adapter: wgpu falls back to WebGL2 (its GL backend) on SwiftShader via ANGLE.
@@ -106,13 +107,7 @@ const MODES = {
   },
   // Not run by default: the WebGPU browser, with the page asking for WebGL (index.html?backend=webgl).
   "webgl-forced": {
-    flags: [
-      "--enable-unsafe-webgpu",
-      "--use-webgpu-adapter=swiftshader",
-      "--enable-features=Vulkan",
-      "--use-vulkan=swiftshader",
-      "--use-angle=vulkan",
-    ],
+    flags: WEBGPU_FLAGS,
     query: "?backend=webgl",
     backend: "Gl",
   },

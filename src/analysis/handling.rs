@@ -114,6 +114,18 @@ pub struct SpeedFigures {
 }
 
 impl SpeedFigures {
+    /// ωn in Hz (ωn / 2π).
+    #[must_use]
+    pub fn natural_frequency_hz(&self) -> Option<f64> {
+        self.natural_frequency_radps.map(|w| w / std::f64::consts::TAU)
+    }
+
+    /// The damped natural frequency in Hz.
+    #[must_use]
+    pub fn damped_frequency_hz(&self) -> Option<f64> {
+        self.damped_frequency_radps.map(|w| w / std::f64::consts::TAU)
+    }
+
     /// The figures of the linear model at its speed.
     #[must_use]
     pub fn of(analysis: &LinearAnalysis) -> Self {

@@ -25,6 +25,15 @@ pub struct InputGains {
     pub lateral_accel_g: Option<f64>,
 }
 
+impl InputGains {
+    /// Radius of the steady turn for an input of `amount` (rad or N), m; `None` where the path is straight
+    /// (no curvature, or a radius beyond 1000 km) or the gain does not exist.
+    #[must_use]
+    pub fn turn_radius_m(&self, amount: f64) -> Option<f64> {
+        self.curvature_per_m.map(|c| 1.0 / (c * amount)).filter(|r| r.abs() < 1e6)
+    }
+}
+
 /// Steady-state gains for all three inputs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SteadyStateGains {

@@ -66,7 +66,8 @@ pub struct InputArgs {
     pub steer_csv: Option<String>,
 }
 
-fn check(name: &str, value: f64, ok: bool, allowed: &str) -> anyhow::Result<()> {
+/// `--NAME = VALUE is outside the allowed range ALLOWED` unless `value` is finite and `ok`.
+pub(super) fn check(name: &str, value: f64, ok: bool, allowed: &str) -> anyhow::Result<()> {
     if !value.is_finite() || !ok {
         bail!("--{name} = {} is outside the allowed range {allowed}", super::output::number(value));
     }

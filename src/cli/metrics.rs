@@ -94,10 +94,10 @@ fn metrics_json(params: &VehicleParams, h: &HandlingFigures, per_speed: &[(Speed
             let mut m = Map::new();
             m.insert("speed_kmh".into(), json!(mps_to_kmh(f.speed_mps)));
             m.insert("stable".into(), json!(f.stable));
-            insert_some(&mut m, "natural_frequency_hz", f.natural_frequency_radps.map(|w| w / std::f64::consts::TAU));
+            insert_some(&mut m, "natural_frequency_hz", f.natural_frequency_hz());
             insert_some(&mut m, "natural_frequency_radps", f.natural_frequency_radps);
             insert_some(&mut m, "damping_ratio", f.damping_ratio);
-            insert_some(&mut m, "damped_frequency_hz", f.damped_frequency_radps.map(|w| w / std::f64::consts::TAU));
+            insert_some(&mut m, "damped_frequency_hz", f.damped_frequency_hz());
             m.insert("poles".into(), complex_json(&f.poles));
             let zeros: Map<String, Value> =
                 f.zeros.iter().map(|(tf, z)| (tf.key().to_owned(), complex_json(z))).collect();
@@ -161,7 +161,7 @@ fn print_metrics(h: &HandlingFigures, per_speed: &[(SpeedFigures, SteadyStateGai
             let poles: Vec<String> = f.poles.iter().map(|p| format!("{:.3}{:+.3}j", p.re, p.im)).collect();
             vec![
                 format!("{:.2}", mps_to_kmh(f.speed_mps)),
-                cell(f.natural_frequency_radps.map(|w| w / std::f64::consts::TAU), 3),
+                cell(f.natural_frequency_hz(), 3),
                 cell(f.damping_ratio, 3),
                 if f.stable { "yes".into() } else { "NO".into() },
                 poles.join(" "),

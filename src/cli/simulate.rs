@@ -6,7 +6,8 @@ use yawlab::export::{TRACE_COLUMNS, trace_row};
 use yawlab::model::{GRAVITY_MPS2, Model, ModelKind, VehicleParams, kmh_to_mps};
 use yawlab::sim::{self, Method, RunOptions, Sample, Tolerances, summarize};
 
-use super::output::{CsvWriter, cell, number, print_table, write_csv_cells};
+use super::inputs::check;
+use super::output::{CsvWriter, cell, print_table, write_csv_cells};
 use super::vehicle::at_speed_kmh;
 use super::{InputArgs, VehicleArgs};
 
@@ -84,20 +85,11 @@ pub struct RunArgs {
 
 impl RunArgs {
     fn options(&self) -> anyhow::Result<RunOptions> {
-        let positive = |name: &str, v: f64, max: f64| -> anyhow::Result<()> {
-            if !(v.is_finite() && v > 0.0 && v <= max) {
-                anyhow::bail!("--{name} = {} is outside the allowed range (0, {max}]", number(v));
-            }
-            Ok(())
-        };
+        let positive = |name: &str, v: f64, max: f64| check(name, v, v > 0.0 && v <= max, &format!("(0, {max}]"));
+        let within =
+            |name: &str, v: f64, lo: f64, hi: f64| check(name, v, (lo..=hi).contains(&v), &format!("[{lo:e}, {hi}]"));
         positive("duration", self.duration_s, 3600.0)?;
         positive("output-step", self.output_step_s, self.duration_s)?;
-        let within = |name: &str, v: f64, lo: f64, hi: f64| -> anyhow::Result<()> {
-            if !(lo..=hi).contains(&v) {
-                anyhow::bail!("--{name} = {} is outside the allowed range [{lo:e}, {hi}]", number(v));
-            }
-            Ok(())
-        };
         within("rtol", self.rtol, MIN_RTOL, 0.1)?;
         within("atol", self.atol, MIN_ATOL, 1.0)?;
         positive("dt", self.dt_s, 0.1)?;

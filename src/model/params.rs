@@ -224,7 +224,7 @@ impl VehicleParams {
         let raw: VehicleFile = toml::from_str(text).map_err(|e| toml_error(text, file, &e))?;
         let raw_units = FileUnits::of(&raw);
         let params = raw.into_params().map_err(|(key, message)| {
-            let line = text.lines().position(|l| l.trim_start().starts_with(key)).map_or(1, |i| i + 1);
+            let line = key_line(text, key).unwrap_or(1);
             VehicleFileError::Toml { file: file.to_owned(), line, column: 1, message }
         })?;
         params.validate().map_err(|e| raw_units.invalid(text, file, e))?;
@@ -377,30 +377,22 @@ impl FileUnits {
     }
 }
 
-/// The 1-based line where `key` (`name` or `table.name`) is set in a TOML text: `name = …` at the top
-/// level or inside `[table]`, or the dotted `table.name = …`. For a key the file does not set, the line of
-/// its table's header, if any.
+/// The 1-based line where `key` (`name`, or `table.name` for a key in a table) is set in a TOML text,
+/// as the TOML parser locates it (in a `[table]` section, as a dotted key or in an inline table alike).
+/// For a key the file does not set, the line of its table, if the file has one.
 fn key_line(text: &str, key: &str) -> Option<usize> {
-    let (table, name) = key.rsplit_once('.').map_or(("", key), |(t, n)| (t, n));
-    let mut current = String::new();
-    let mut header = None;
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if let Some(inner) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
-            current = inner.trim().to_owned();
-            if current == table {
-                header = Some(i + 1);
-            }
-            continue;
-        }
-        let Some((lhs, _)) = line.split_once('=') else { continue };
-        let lhs: String = lhs.chars().filter(|c| !c.is_whitespace()).collect();
-        let full = if current.is_empty() { lhs } else { format!("{current}.{lhs}") };
-        if full == key || (table.is_empty() && current.is_empty() && full == name) {
-            return Some(i + 1);
-        }
+    let document = toml::de::DeTable::parse(text).ok()?;
+    let mut table = document.get_ref();
+    let mut found = None;
+    for part in key.split('.') {
+        let Some((name, value)) = table.iter().find(|(name, _)| name.get_ref().as_ref() == part) else {
+            break;
+        };
+        found = Some(name.span().start);
+        let toml::de::DeValue::Table(inner) = value.get_ref() else { break };
+        table = inner;
     }
-    header
+    found.map(|at| line_column(text, at).0)
 }
 
 /// Turns a TOML error into one naming the file, line and column.
@@ -452,4 +444,24 @@ pub enum PresetError {
     /// The preset's file is broken (a bug in the shipped assets).
     #[error(transparent)]
     File(VehicleFileError),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::key_line;
+
+    #[test]
+    fn a_key_is_found_on_its_line_however_the_file_spells_it() {
+        let text = "# a car\nmass_kg = 1500\n\n[tire]\nb1 = 0.6\n";
+        assert_eq!(key_line(text, "mass_kg"), Some(2));
+        assert_eq!(key_line(text, "tire.b1"), Some(5));
+        // Not set: the line of its table; no table either: unknown.
+        assert_eq!(key_line(text, "tire.b5"), Some(4));
+        assert_eq!(key_line(text, "speed_kmh"), None);
+        // A dotted key and an inline table.
+        assert_eq!(key_line("mass_kg = 1\ntire.b5 = 0.1\n", "tire.b5"), Some(2));
+        assert_eq!(key_line("\n\ntire = { b1 = 1, b5 = 0.1 }\n", "tire.b5"), Some(3));
+        // A comment or string that looks like a key is not one.
+        assert_eq!(key_line("name = \"mass_kg = 3\"\n# mass_kg = 4\nmass_kg = 5\n", "mass_kg"), Some(3));
+    }
 }

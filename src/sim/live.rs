@@ -42,6 +42,15 @@ impl ModelChoice {
             Self::Both => &[ModelKind::Linear, ModelKind::Nonlinear],
         }
     }
+
+    /// A short lower-case name: `linear`, `nonlinear` or `both`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Both => "both",
+            Self::Linear | Self::Nonlinear => self.kinds()[0].name(),
+        }
+    }
 }
 
 /// What the UI asks of the live run. Applied between steps, in the order sent.

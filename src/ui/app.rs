@@ -80,14 +80,6 @@ impl Default for Screenshots {
     }
 }
 
-/// The model names the CSV export writes in its `model` column (the CLI's `--model` values).
-fn csv_model_name(kind: ModelKind) -> &'static str {
-    match kind {
-        ModelKind::Linear => "linear",
-        ModelKind::Nonlinear => "nonlinear",
-    }
-}
-
 /// One line naming the wgpu backend and adapter, as the side panel shows it, e.g.
 /// `wgpu: Vulkan · llvmpipe (LLVM 15.0.6, 256 bits) · Cpu` or `wgpu: BrowserWebGpu · (no adapter name) · Cpu`.
 #[must_use]
@@ -280,11 +272,10 @@ impl YawlabApp {
         &self.status
     }
 
-    /// Simulated time of the run: its newest sample's (the status' time is the first model's, which
-    /// stops when that model diverges while the other runs on).
+    /// Simulated time of the run (its own clock: it goes on when one car has diverged).
     #[must_use]
     pub fn time_s(&self) -> f64 {
-        [&self.linear, &self.nonlinear].iter().filter_map(|h| h.latest()).map(|s| s.t_s).fold(self.status.t_s, f64::max)
+        self.status.t_s
     }
 
     /// The history of one model.
@@ -358,7 +349,7 @@ impl YawlabApp {
     #[must_use]
     pub fn history_csv(&self) -> String {
         let kinds = self.sent.models.kinds();
-        labelled_traces_csv(kinds.iter().map(|&k| (csv_model_name(k), self.history(k).iter())))
+        labelled_traces_csv(kinds.iter().map(|&k| (k.name(), self.history(k).iter())))
     }
 
     /// Shows a plot tab.
@@ -397,10 +388,8 @@ impl YawlabApp {
         // Only a vehicle both chosen models accept goes to the core (the sliders' ranges make sure of it;
         // a vehicle file might not).
         if s.params != self.sent.params || s.models != self.sent.models {
-            let vehicle_ok = s
-                .params
-                .validate()
-                .and_then(|()| s.models.kinds().iter().try_for_each(|&k| Model::new(k, &s.params).map(|_| ())));
+            // Model::new validates the vehicle, and the non-linear model's tire at its loads.
+            let vehicle_ok = s.models.kinds().iter().try_for_each(|&k| Model::new(k, &s.params).map(|_| ()));
             if let Err(e) = vehicle_ok {
                 self.refused = Some(format!("vehicle not sent: {e}"));
                 return;
@@ -538,11 +527,7 @@ impl YawlabApp {
                 (text, Some(stable))
             },
         );
-        let models = match self.sent.models {
-            ModelChoice::Linear => "linear",
-            ModelChoice::Nonlinear => "nonlinear",
-            ModelChoice::Both => "both",
-        };
+        let models = self.sent.models.name();
         self.probe = Probe {
             state: ProbeState {
                 pass: ctx.cumulative_pass_nr(),
@@ -799,7 +784,7 @@ impl YawlabApp {
                     .iter()
                     .map(|&kind| Series { kind, history: pick(kind, linear, nonlinear) })
                     .collect();
-                time_plots_ui(ui, &mut self.plots, &series);
+                time_plots_ui(ui, &mut self.plots, &series, self.status.t_s);
             }
             PlotTab::Bode => {
                 let sine = self.sent.input.sine_frequency_hz();
@@ -848,11 +833,7 @@ impl YawlabApp {
             if let Some(s) = car.history.latest() {
                 let p = crate::render::top_down::world_to_screen_px(&self.view.drawn_camera, rect, [s.x_m, s.y_m]);
                 if rect.contains(p) {
-                    mark(
-                        ui,
-                        format!("car:{}", csv_model_name(car.kind)),
-                        egui::Rect::from_min_size(p, egui::Vec2::ZERO),
-                    );
+                    mark(ui, format!("car:{}", car.kind.name()), egui::Rect::from_min_size(p, egui::Vec2::ZERO));
                 }
             }
         }

@@ -126,8 +126,8 @@ pub struct Series<'a> {
 /// stacked plots share their time (or frequency) axis pixel for pixel.
 const AXIS_WIDTH_PT: f32 = 64.0;
 
-/// The time plots, stacked, sharing a scrolling time axis that ends at the newest sample.
-pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<'_>]) {
+/// The time plots, stacked, sharing a scrolling time axis that ends at the run's time `t_end`.
+pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<'_>], t_end: f64) {
     ui.horizontal_wrapped(|ui| {
         for (on, channel) in state.channels.iter_mut().zip(Channel::ALL) {
             ui.toggle_value(on, channel.label()).on_hover_text(channel.description());
@@ -149,7 +149,6 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
         ui.weak("Choose a quantity to plot.");
         return;
     }
-    let t_end = series.iter().filter_map(|s| s.history.latest()).map(|s| s.t_s).fold(0.0, f64::max);
     let window = state.window_s.clamp(0.5, HISTORY_S);
     // Until the window fills, it starts at 0 and the lines grow from the left.
     let (t0, t1) = (t_end.max(window) - window, t_end.max(window));
@@ -158,11 +157,11 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
     let height = ((ui.available_height() - spacing * (shown.len() as f32 - 1.0)) / shown.len() as f32).max(40.0);
     let pixels_per_point = ui.pixels_per_point();
     let mut points = Vec::new();
+    // Columns of the plot frame: its width less the y axis, in physical pixels.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let columns = (((ui.available_width() - 50.0).max(10.0)) * pixels_per_point) as usize;
     for (i, &channel) in shown.iter().enumerate() {
         let last = i + 1 == shown.len();
-        // Columns of the plot frame: its width less the y axis, in physical pixels.
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let columns = (((ui.available_width() - 50.0).max(10.0)) * pixels_per_point) as usize;
         let mut lines = Vec::new();
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for s in series {
@@ -358,8 +357,7 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
                 VLine::new(format!("input {f:.2} Hz"), f.log10()).color(Color32::from_rgb(230, 120, 0)).width(2.0),
             );
         }
-        if let Some(wn) = figures.speed.natural_frequency_radps {
-            let f = wn / std::f64::consts::TAU;
+        if let (Some(wn), Some(f)) = (figures.speed.natural_frequency_radps, figures.speed.natural_frequency_hz()) {
             plot_ui.vline(
                 VLine::new(format!("ωn {wn:.2} rad/s = {f:.2} Hz"), f.log10())
                     .color(Color32::from_gray(120))

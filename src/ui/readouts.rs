@@ -96,10 +96,10 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
             format::finite(h.static_margin * 100.0, 1, "% of L"),
             "(b·Cr − a·Cf) / (L·(Cf + Cr)): how far the neutral steer point lies behind the centre of gravity.",
         );
-        let wn = s.natural_frequency_radps.map_or_else(
-            || format::ABSENT.to_owned(),
-            |w| format!("{w:.2} rad/s ({:.3} Hz)", w / std::f64::consts::TAU),
-        );
+        let wn = match (s.natural_frequency_radps, s.natural_frequency_hz()) {
+            (Some(w), Some(f)) => format!("{w:.2} rad/s ({f:.3} Hz)"),
+            _ => format::ABSENT.to_owned(),
+        };
         row(
             ui,
             "natural frequency ωn",
@@ -143,7 +143,7 @@ pub fn readouts_ui(ui: &mut Ui, figures: &Figures) {
         row(
             ui,
             "radius at 1°",
-            number(g.curvature_per_m.map(|c| 1.0 / (c * per_deg)).filter(|r| r.abs() < 1e6), 1, "m"),
+            number(g.turn_radius_m(per_deg), 1, "m"),
             "Radius of the steady turn for 1 degree of steer.",
         );
     });

@@ -133,9 +133,8 @@ pub fn car_drawing(params: &VehicleParams, s: &Sample, colour: [f32; 4]) -> CarD
     let (a, b, u) = (params.a_m(), params.b_m(), params.speed_mps);
     let axles = AxleKinematics::of(s, a, b, u);
     let max_speed = MAX_DRAWN_SPEED_RATIO * u;
-    let weight_n = params.mass_kg * crate::model::GRAVITY_MPS2;
-    let (front_load_n, rear_load_n) =
-        (weight_n * params.front_weight_fraction, weight_n * (1.0 - params.front_weight_fraction));
+    // Static axle loads (two tires each), on level ground.
+    let (front_load_n, rear_load_n) = (2.0 * params.front_tire_load_n(0.0), 2.0 * params.rear_tire_load_n(0.0));
     let cap = |force_n: f64, load_n: f64| force_n.clamp(-MAX_DRAWN_FORCE_G * load_n, MAX_DRAWN_FORCE_G * load_n);
     CarDrawing {
         x_m: s.x_m,
