@@ -178,6 +178,20 @@ fn simulate_csv_agrees_with_the_library_run() {
     for (k, row) in rk4.iter().enumerate() {
         assert!((row[0] - 0.01 * k as f64).abs() < 1e-12, "row {k} at t = {}", row[0]);
     }
+    // A step that does not divide the output step: still one row at each time asked for, and as accurate
+    // as RK4 is there (against an independent tight RK23 run of the same manoeuvre).
+    let run_csv = |method: &[&str]| {
+        let mut args = vec!["simulate", "--speed", "100", "--input", "ramp-step", "--duration", "1", "--csv", "-"];
+        args.extend_from_slice(method);
+        csv(&ok(&args)).1
+    };
+    let rk4 = run_csv(&["--method", "rk4", "--dt", "0.003"]);
+    let reference = run_csv(&["--rtol", "1e-10", "--atol", "1e-12"]);
+    assert_eq!(rk4.len(), 101);
+    for (k, (row, exact)) in rk4.iter().zip(&reference).enumerate() {
+        assert!((row[0] - 0.01 * k as f64).abs() < 1e-12, "row {k} at t = {}", row[0]);
+        assert!((row[3] - exact[3]).abs() < 1e-6, "row {k}: r {} against {}", row[3], exact[3]);
+    }
     // A right turn: positive steer, positive yaw rate, the car ends up to the right (y > 0).
     let last = rows.last().unwrap();
     assert!(last[3] > 0.0 && last[11] > 0.0 && last[12] > 0.0);
@@ -290,9 +304,6 @@ fn bad_input_is_named_with_its_value_and_range() {
     assert!(err.contains("--atol = 1e-300"), "{err}");
     let err = fails(&["simulate", "--speed", "100", "--input", "step", "--method", "rk4", "--dt", "1e-9"]);
     assert!(err.contains("RK4 steps") && err.contains("1e8"), "{err}");
-    // RK4 rows land on its steps: an output step that is not a multiple of dt is refused, naming one.
-    let err = fails(&["simulate", "--speed", "100", "--input", "step", "--method", "rk4", "--dt", "0.003"]);
-    assert!(err.contains("--output-step 0.01") && err.contains("multiple of --dt 0.003"), "{err}");
     // A table for people has a size; CSV has not.
     let err = fails(&["simulate", "--speed", "100", "--input", "step", "--duration", "100", "--output-step", "1e-4"]);
     assert!(err.contains("--csv"), "{err}");

@@ -102,19 +102,6 @@ impl RunArgs {
                     self.dt_s
                 );
             }
-            // Fixed steps land only on multiples of dt: the output must too, or rows would come at other
-            // times than asked.
-            for (name, value) in [("output-step", self.output_step_s), ("duration", self.duration_s)] {
-                let ratio = value / self.dt_s;
-                if (ratio - ratio.round()).abs() > 1e-6 * ratio.max(1.0) {
-                    anyhow::bail!(
-                        "--{name} {value} is not a whole multiple of --dt {}: with rk4 the allowed values are \
-                         multiples of the step (e.g. {})",
-                        self.dt_s,
-                        ratio.round().max(1.0) * self.dt_s
-                    );
-                }
-            }
         }
         // Keep the output (and the RK4 step count) to what memory and patience allow.
         let samples = self.duration_s / self.output_step_s;

@@ -186,7 +186,8 @@ pub fn divergence_of(y: &[f64; STATE_LEN], speed_mps: f64) -> Option<DivergenceR
 pub enum Method {
     /// Adaptive Bogacki–Shampine 2(3), as MATLAB's ode23.
     Rk23(Tolerances),
-    /// Fixed-step RK4 of step `dt_s`, as the live thread.
+    /// Fixed-step RK4 of step `dt_s`, as the live thread. Output times that are not multiples of the step
+    /// are reached with one shorter step, so every sample is at the time asked for.
     Rk4 {
         /// Step, s.
         dt_s: f64,
@@ -279,8 +280,14 @@ pub fn run_with<M: LateralModel>(
         Method::Rk4 { dt_s } => {
             let mut sim = Simulation::new(model, input.clone());
             for &t in &times {
-                while sim.t_s() < t - 0.5 * dt_s {
+                // Whole steps up to the output time, then what is left as one shorter step. The slack
+                // absorbs the rounding of a sum of steps, so on multiples of the step nothing is left.
+                let slack = 1e-6 * dt_s;
+                while sim.t_s() + dt_s <= t + slack {
                     sim.step(dt_s);
+                }
+                if t - sim.t_s() > slack {
+                    sim.step(t - sim.t_s());
                 }
                 if let Some(d) = sim.divergence() {
                     divergence = Some(d);
