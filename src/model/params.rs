@@ -15,21 +15,21 @@ use crate::tire::RadtMagicParams;
 pub const GRAVITY_MPS2: f64 = 9.81;
 
 /// The lowest forward speed the model accepts, m/s (1 km/h). The equations divide by u.
-pub const MIN_SPEED_MPS: f64 = 1.0 / 3.6;
+pub const MIN_SPEED_MPS: f64 = kmh_to_mps(1.0);
 
 /// The highest forward speed the model accepts, m/s (1000 km/h): far beyond any road vehicle, and low
 /// enough that no figure overflows.
-pub const MAX_SPEED_MPS: f64 = 1000.0 / 3.6;
+pub const MAX_SPEED_MPS: f64 = kmh_to_mps(1000.0);
 
 /// Converts km/h to m/s.
 #[must_use]
-pub fn kmh_to_mps(kmh: f64) -> f64 {
+pub const fn kmh_to_mps(kmh: f64) -> f64 {
     kmh / 3.6
 }
 
 /// Converts m/s to km/h.
 #[must_use]
-pub fn mps_to_kmh(mps: f64) -> f64 {
+pub const fn mps_to_kmh(mps: f64) -> f64 {
     mps * 3.6
 }
 
@@ -111,7 +111,8 @@ pub enum VehicleFileError {
     },
 }
 
-const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+/// Degrees per radian (cornering stiffness per degree × this = per radian).
+pub const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
 impl VehicleParams {
     /// The thesis' sample sedan (appendix C.2) at 100 km/h.
@@ -328,7 +329,7 @@ impl VehicleFile {
             "rear_cornering_stiffness_n_per_rad",
             DEG_PER_RAD,
         )?;
-        let speed = one_of("speed_kmh", self.speed_kmh, self.speed_mps, "speed_mps", 1.0 / 3.6)?;
+        let speed = one_of("speed_kmh", self.speed_kmh, self.speed_mps, "speed_mps", kmh_to_mps(1.0))?;
         Ok(VehicleParams {
             mass_kg: self.mass_kg.unwrap_or(d.mass_kg),
             yaw_inertia_kg_m2: self.yaw_inertia_kg_m2.unwrap_or(d.yaw_inertia_kg_m2),

@@ -94,12 +94,3 @@ async fn choose_adapter(instance: &wgpu::Instance, backends: wgpu::Backends) -> 
             package: SOFTWARE_DRIVER_PACKAGE,
         })
 }
-
-/// Waits until the GPU has finished all submitted work.
-///
-/// # Errors
-/// [`RenderError::Poll`] when the device is lost or the wait times out.
-pub fn wait_idle(device: &wgpu::Device) -> Result<(), RenderError> {
-    device.poll(wgpu::PollType::wait_indefinitely())?;
-    Ok(())
-}

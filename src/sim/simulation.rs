@@ -82,9 +82,14 @@ pub enum DivergenceReason {
 impl std::fmt::Display for Divergence {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let what = match self.reason {
-            DivergenceReason::YawRate => "yaw rate passed 720 deg/s (the car spins up without bound)",
-            DivergenceReason::LateralSpeed => "lateral speed passed 20 times the forward speed",
-            DivergenceReason::NotFinite => "the state became infinite",
+            DivergenceReason::YawRate => format!(
+                "yaw rate passed {} deg/s (the car spins up without bound)",
+                DIVERGED_YAW_RATE_RADPS.to_degrees().round()
+            ),
+            DivergenceReason::LateralSpeed => {
+                format!("lateral speed passed {DIVERGED_LATERAL_SPEED_RATIO} times the forward speed")
+            }
+            DivergenceReason::NotFinite => "the state became infinite".to_owned(),
             DivergenceReason::StepTooSmall => {
                 return write!(
                     f,

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::TireModel;
 use crate::model::ParamError;
 
-const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
+use crate::model::DEG_PER_RAD;
 
 /// The Magic Formula curve y = D·sin(C·atan(B·ψ)), ψ = (1 − E)·t + (E/B)·atan(B·t).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -165,7 +165,6 @@ impl YawlabApp {
         } else {
             log::error!("eframe has no wgpu render state: the top-down view will stay empty");
         }
-        setup_style(&cc.egui_ctx);
         self
     }
 
@@ -892,7 +891,7 @@ fn screenshot_png(image: &egui::ColorImage) -> Result<Vec<u8>, crate::render::Re
     rgba.to_png()
 }
 
-/// The visualiser's look: light (the ground of the view is light), slightly larger text.
+/// The visualiser's look: the light theme (the ground of the view is light). Applied in the first frame.
 pub fn setup_style(ctx: &egui::Context) {
     ctx.set_theme(egui::Theme::Light);
 }

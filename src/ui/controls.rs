@@ -9,7 +9,7 @@
 
 use egui::{Slider, SliderClamping, Ui};
 
-use crate::model::{kmh_to_mps, mps_to_kmh, preset, preset_names};
+use crate::model::{DEG_PER_RAD, kmh_to_mps, mps_to_kmh, preset, preset_names};
 use crate::sim::live::ModelChoice;
 use crate::sim::slalom_frequency_hz;
 
@@ -27,9 +27,6 @@ pub struct ControlRequests {
     /// A preset could not be loaded: why.
     pub error: Option<String>,
 }
-
-/// Degrees per radian: N/deg × this = N/rad.
-const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
 /// The width of every slider's rail, points.
 const SLIDER_WIDTH: f32 = 120.0;

@@ -75,8 +75,6 @@ impl Figures {
 #[derive(Debug, Default)]
 pub struct FiguresCache {
     current: Option<Figures>,
-    /// How many times the figures were computed (for the stats line).
-    pub computed: u64,
 }
 
 impl FiguresCache {
@@ -84,7 +82,6 @@ impl FiguresCache {
     pub fn get(&mut self, params: &VehicleParams) -> Option<&Figures> {
         if self.current.as_ref().is_none_or(|f| f.params != *params) {
             self.current = Figures::of(params);
-            self.computed += 1;
         }
         self.current.as_ref()
     }

@@ -3,7 +3,6 @@
 //! km/h, m/s² → g) live here too; nothing here computes model quantities.
 
 use crate::analysis::Complex;
-use crate::model::GRAVITY_MPS2;
 
 /// What an absent or non-finite value shows as.
 pub const ABSENT: &str = "—";
@@ -67,12 +66,6 @@ pub fn roots(zs: &[Complex], decimals: usize, unit: &str) -> String {
 #[must_use]
 pub fn deg(rad: f64) -> f64 {
     rad.to_degrees()
-}
-
-/// m/s² to g.
-#[must_use]
-pub fn g(mps2: f64) -> f64 {
-    mps2 / GRAVITY_MPS2
 }
 
 /// m/s to km/h.
