@@ -102,10 +102,11 @@ fn transfer_functions_equal_the_state_space_resolvent() {
         // The (v, r) state space is the linear model itself: A x + B u equals its derivative exactly.
         let (avr, bvr) = an.state_space_v_r();
         let model = LinearModel::new(&an.params).unwrap();
-        let inputs = Inputs { steer_rad: 0.01, aero_force_n: 500.0, slope_rad: 0.0 };
+        // The model applies m g sin θ; B's third column is per unit of it (as in `exact_vr`).
+        let inputs = Inputs { steer_rad: 0.01, aero_force_n: 500.0, slope_rad: 0.02 };
         let (v, r) = (0.3, -0.05);
         let e = model.evaluate(v, r, &inputs);
-        let x = avr * nalgebra::Vector2::new(v, r) + bvr * nalgebra::Vector3::new(0.01, 500.0, 0.0);
+        let x = avr * nalgebra::Vector2::new(v, r) + bvr * nalgebra::Vector3::new(0.01, 500.0, 0.02f64.sin());
         assert!((x[0] - e.v_dot_mps2).abs() < 1e-9 && (x[1] - e.r_dot_radps2).abs() < 1e-9);
     }
 }
@@ -313,6 +314,22 @@ fn bode_phase_is_continuous_for_every_transfer_function_at_every_speed() {
         let base = yawlab::model::preset(name).unwrap();
         for kmh in [5.0, 30.0, 49.84, 100.0, 143.0, 150.0, 200.0, 250.0] {
             let an = LinearAnalysis::new(&base.with_speed_mps(kmh_to_mps(kmh))).unwrap();
+            // Steady states from the state space, x = −A⁻¹ B u (nalgebra's inverse, not the transfer
+            // functions' polynomials); ay = V·r there. None at the critical speed, where A is singular.
+            let (a, b) = an.state_space_beta_r();
+            let steady = a.try_inverse().map(|inverse| -(inverse * b));
+            let dc_of = |tf: Tf| {
+                let x = steady?;
+                Some(match tf {
+                    Tf::BetaDelta => x[(0, 0)],
+                    Tf::RDelta => x[(1, 0)],
+                    Tf::BetaAero => x[(0, 1)],
+                    Tf::RAero => x[(1, 1)],
+                    Tf::BetaSlope => x[(0, 2)],
+                    Tf::RSlope => x[(1, 2)],
+                    Tf::AyDelta => an.params.speed_mps * x[(1, 0)],
+                })
+            };
             for tf in Tf::ALL {
                 let p = bode(&an.transfer_function(tf), &freqs);
                 for w in p.windows(2) {
@@ -324,7 +341,7 @@ fn bode_phase_is_continuous_for_every_transfer_function_at_every_speed() {
                 }
                 assert!(p.iter().all(|x| x.gain.is_finite() && x.phase_deg.is_finite()));
                 // Starting from the sign of the steady-state gain.
-                if let Some(dc) = an.transfer_function(tf).dc_gain() {
+                if let Some(dc) = dc_of(tf).filter(|dc| dc.abs() > 1e-12) {
                     let start = bode(&an.transfer_function(tf), &[1e-9])[0].phase_deg;
                     let expected = if dc > 0.0 { 0.0 } else { 180.0 };
                     assert!((start - expected).abs() < 0.01, "{name} {kmh} {tf:?} starts at {start}");

@@ -115,6 +115,23 @@ fn low_frequency_bode_gains_equal_steady_state_gains_equal_the_end_of_a_simulati
     for kmh in [30.0, 49.84, 100.0, 150.0] {
         let analysis = analysis_at(kmh);
         let gains = SteadyStateGains::of(&analysis);
+        // The closed form (MODEL.md, appendix B), retyped from the parameters: r/δ = V / (L (1 + K V²)),
+        // K = (a Cf − b Cr) m / (L² Cf Cr) with axle stiffnesses.
+        let p = &analysis.params;
+        let (cf, cr) = (2.0 * p.front_cornering_stiffness_n_per_rad, 2.0 * p.rear_cornering_stiffness_n_per_rad);
+        let (l, a, b, v) = (
+            p.wheelbase_m,
+            (1.0 - p.front_weight_fraction) * p.wheelbase_m,
+            p.front_weight_fraction * p.wheelbase_m,
+            p.speed_mps,
+        );
+        let k = (a * cf - b * cr) * p.mass_kg / (l * l * cf * cr);
+        let r_per_delta = v / (l * (1.0 + k * v * v));
+        let r_ss = gains.steer.yaw_rate_radps.unwrap();
+        assert!(
+            (r_ss - r_per_delta).abs() <= 1e-12 * r_per_delta,
+            "{kmh} km/h: r/δ {r_ss} vs closed form {r_per_delta}"
+        );
         for (beta_tf, r_tf, g) in [
             (Tf::BetaDelta, Tf::RDelta, gains.steer),
             (Tf::BetaAero, Tf::RAero, gains.aero),
