@@ -15,7 +15,10 @@ pub struct NonlinearModel<F = RadtMagicTire, R = RadtMagicTire> {
     b_m: f64,
     aero_point_from_front_m: f64,
     speed_mps: f64,
-    front_weight_fraction: f64,
+    /// Static normal load on one front tire on level ground, N (`VehicleParams::front_tire_load_n`).
+    front_tire_load_n: f64,
+    /// The same for one rear tire, N.
+    rear_tire_load_n: f64,
     front_tire: F,
     rear_tire: R,
 }
@@ -52,7 +55,8 @@ impl<F: TireModel, R: TireModel> NonlinearModel<F, R> {
             b_m: params.b_m(),
             aero_point_from_front_m: params.aero_point_from_front_m,
             speed_mps: params.speed_mps,
-            front_weight_fraction: params.front_weight_fraction,
+            front_tire_load_n: params.front_tire_load_n(0.0),
+            rear_tire_load_n: params.rear_tire_load_n(0.0),
             front_tire,
             rear_tire,
         }
@@ -78,13 +82,11 @@ impl<F: TireModel, R: TireModel> LateralModel for NonlinearModel<F, R> {
         let alpha_f_rad = ((v_mps + self.a_m * r_radps) / u).atan() - delta;
         let alpha_r_rad = ((v_mps - self.b_m * r_radps) / u).atan();
         // Normal loads per tire and the side-slope force (DOF2DependParam.m).
-        let weight_n = self.mass_kg * GRAVITY_MPS2;
         let (sin_t, cos_t) = inputs.slope_rad.sin_cos();
-        let fz_front = weight_n * self.front_weight_fraction / 2.0 * cos_t;
-        let fz_rear = weight_n * (1.0 - self.front_weight_fraction) / 2.0 * cos_t;
+        let (fz_front, fz_rear) = (self.front_tire_load_n * cos_t, self.rear_tire_load_n * cos_t);
         let fy_f = self.front_tire.lateral_force_n(alpha_f_rad, fz_front);
         let fy_r = self.rear_tire.lateral_force_n(alpha_r_rad, fz_rear);
-        let fy_gravity_n = weight_n * sin_t;
+        let fy_gravity_n = self.mass_kg * GRAVITY_MPS2 * sin_t;
         let front_y = 2.0 * fy_f * delta.cos();
         // Eq. (4.89).
         let v_dot_mps2 = (front_y + 2.0 * fy_r + inputs.aero_force_n + fy_gravity_n) / self.mass_kg - u * r_radps;
