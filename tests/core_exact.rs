@@ -439,3 +439,34 @@ fn axle_kinematics_is_the_rigid_body_velocity_at_each_axle() {
     assert!((k.front_slip_rad - ((0.05 + p.a_m() * 0.02) / u).atan() + 1f64.to_radians()).abs() < 1e-15);
     assert!((k.front_slip_rad - s.alpha_f_rad).abs() < 1e-6 && (k.rear_slip_rad - s.alpha_r_rad).abs() < 1e-6);
 }
+
+#[test]
+fn the_slalom_car_passes_each_cone_on_alternate_sides_with_room_for_its_body() {
+    // The visualiser's slalom preset: 40 km/h, 6° through 18 m cones. Geometry straight from the path:
+    // where the centre of gravity passes a cone (closest approach), it is at least half the body's width
+    // (0.925 m) plus the cone's radius (0.18 m) away, and the side alternates from cone to cone.
+    use yawlab::sim::{Method, slalom_cone_line, slalom_steer};
+    let params = sedan_at(40.0);
+    let model = LinearModel::new(&params).unwrap();
+    let steer = slalom_steer(6f64.to_radians(), 18.0, params.speed_mps, 0.0);
+    let line = slalom_cone_line(&model, &steer, 18.0);
+    let options = RunOptions { duration_s: 20.0, output_step_s: 0.001, method: Method::Rk4 { dt_s: 1e-3 } };
+    let path = run(&model, &InputSpec::steer(steer), &options).samples;
+    let mut previous_side = 0.0;
+    for k in 1..8 {
+        let cone = line.cone(f64::from(k));
+        let closest = path
+            .iter()
+            .min_by(|a, b| {
+                let d = |s: &&yawlab::sim::Sample| (s.x_m - cone[0]).hypot(s.y_m - cone[1]);
+                d(a).total_cmp(&d(b))
+            })
+            .unwrap();
+        let distance = (closest.x_m - cone[0]).hypot(closest.y_m - cone[1]);
+        assert!(distance > 0.925 + 0.18, "cone {k}: the car's centre passes {distance} m from it");
+        // Which side: the sign of the cross product of the line's direction and cone → car.
+        let side = line.step_m[0] * (closest.y_m - cone[1]) - line.step_m[1] * (closest.x_m - cone[0]);
+        assert!(side * previous_side <= 0.0, "cone {k} passed on the same side as the one before");
+        previous_side = side;
+    }
+}

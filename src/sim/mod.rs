@@ -19,5 +19,5 @@ pub use simulation::{
     RunOptions, STATE_LEN, Sample, Simulation, Trajectory, derivatives, divergence_of, output_times, run, run_with,
     sample_at,
 };
-pub use slalom::{slalom_cones, slalom_frequency_hz, slalom_steer};
+pub use slalom::{ConeLine, slalom_cone_line, slalom_frequency_hz, slalom_steer};
 pub use summary::{ManoeuvreSummary, Peak, summarize};

@@ -28,20 +28,44 @@ pub fn slalom_steer(magnitude_rad: f64, spacing_m: f64, speed_mps: f64, start_s:
     }
 }
 
-/// Cone positions [X, Y] (m) for `count` cones along the path the car takes through `steer`.
-/// Falls back to cones along the X axis when the run diverges before its last period.
+/// A slalom's cones: evenly spaced on a straight line, cone `k` at `first_m + k · step_m` (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConeLine {
+    /// The first cone at or after the start, [X, Y], m.
+    pub first_m: [f64; 2],
+    /// From one cone to the next, [X, Y], m (`spacing` long).
+    pub step_m: [f64; 2],
+}
+
+impl ConeLine {
+    /// Cones along the X axis from half a spacing on: where a car that goes straight would meet them.
+    #[must_use]
+    pub fn along_x(spacing_m: f64) -> Self {
+        Self { first_m: [0.5 * spacing_m, 0.0], step_m: [spacing_m, 0.0] }
+    }
+
+    /// Cone `k` (0 is the first), [X, Y], m.
+    #[must_use]
+    pub fn cone(&self, k: f64) -> [f64; 2] {
+        [self.first_m[0] + k * self.step_m[0], self.first_m[1] + k * self.step_m[1]]
+    }
+}
+
+/// How many periods of the slalom are run to find the car's mean line (the last one is averaged).
+const SETTLE_PERIODS: f64 = 5.0;
+
+/// The cone line for the path the car takes through `steer`: on its mean line over its last period after
+/// [`SETTLE_PERIODS`], with cones at the path's extremes of lateral offset from that line, `spacing_m`
+/// apart. Along the X axis ([`ConeLine::along_x`]) when the run diverges first.
 #[must_use]
-pub fn slalom_cones<M: LateralModel>(model: &M, steer: &SteerProfile, spacing_m: f64, count: usize) -> Vec<[f64; 2]> {
+pub fn slalom_cone_line<M: LateralModel>(model: &M, steer: &SteerProfile, spacing_m: f64) -> ConeLine {
     let period = steer.period_s;
-    #[allow(clippy::cast_precision_loss)]
-    let duration_s = steer.start_s + (count as f64 / 2.0 + 2.0) * period;
+    let duration_s = steer.start_s + SETTLE_PERIODS * period;
     let options = RunOptions { duration_s, output_step_s: period / 200.0, method: Method::Rk4 { dt_s: 1e-3 } };
     let path = run(model, &InputSpec::steer(*steer), &options);
-    #[allow(clippy::cast_precision_loss)]
-    let along_x = || (0..count).map(|k| [(k as f64 + 0.5) * spacing_m, 0.0]).collect();
     let last_period: Vec<_> = path.samples.iter().filter(|s| s.t_s > duration_s - period).collect();
     if path.divergence.is_some() || last_period.len() < 10 {
-        return along_x();
+        return ConeLine::along_x(spacing_m);
     }
     #[allow(clippy::cast_precision_loss)]
     let n = last_period.len() as f64;
@@ -53,19 +77,13 @@ pub fn slalom_cones<M: LateralModel>(model: &M, steer: &SteerProfile, spacing_m:
     let Some(extreme) =
         last_period.iter().max_by(|a, b| lateral(a, cx, cy, dx, dy).abs().total_cmp(&lateral(b, cx, cy, dx, dy).abs()))
     else {
-        return along_x();
+        return ConeLine::along_x(spacing_m);
     };
     let s_extreme = (extreme.x_m - cx) * dx + (extreme.y_m - cy) * dy;
     // Along-line distance of the start (the origin), then the first cone at or after it.
     let s_start = -cx * dx - cy * dy;
-    let k0 = ((s_start - s_extreme) / spacing_m).ceil();
-    (0..count)
-        .map(|k| {
-            #[allow(clippy::cast_precision_loss)]
-            let s = s_extreme + (k0 + k as f64) * spacing_m;
-            [cx + s * dx, cy + s * dy]
-        })
-        .collect()
+    let s_first = s_extreme + ((s_start - s_extreme) / spacing_m).ceil() * spacing_m;
+    ConeLine { first_m: [cx + s_first * dx, cy + s_first * dy], step_m: [spacing_m * dx, spacing_m * dy] }
 }
 
 fn lateral(s: &super::Sample, cx: f64, cy: f64, dx: f64, dy: f64) -> f64 {

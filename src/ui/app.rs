@@ -4,7 +4,7 @@
 //! simulation in the frame it moves; a new input kind, model choice or preset restarts the manoeuvre.
 //!
 //! The app computes no physics: samples come from the live run, figures from `analysis` (cached by
-//! parameters in [`FiguresCache`]), cones from `sim::slalom_cones`. Files (screenshots, the run's CSV, the
+//! parameters in [`FiguresCache`]), cones from `sim::slalom_cone_line`. Files (screenshots, the run's CSV, the
 //! vehicle's TOML) go through [`Files`], which writes them natively and makes them downloads in the browser.
 
 use std::sync::Arc;
