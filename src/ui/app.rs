@@ -15,8 +15,8 @@ use egui::{Color32, Key, RichText, Slider, Ui};
 use crate::export::labelled_traces_csv;
 use crate::model::{Model, ModelKind, ParamError, VehicleParams};
 use crate::render::top_down::TopDownResources;
-use crate::sim::live::{Command, LiveRun, LiveStatus, ModelChoice, TIME_SCALE_RANGE};
-use crate::sim::{Divergence, InputSpec};
+use crate::sim::Divergence;
+use crate::sim::live::{Command, LiveRun, LiveStatus, TIME_SCALE_RANGE};
 
 use super::backend::{Backend, SimEvent};
 use super::cones::ConeCache;
@@ -54,17 +54,6 @@ pub enum PlotTab {
     PoleZero,
 }
 
-/// What the live run was last told, to send only what changed.
-#[derive(Clone, Debug, PartialEq)]
-struct Sent {
-    params: VehicleParams,
-    input: InputSpec,
-    kind: InputKind,
-    models: ModelChoice,
-    time_scale: f64,
-    paused: bool,
-}
-
 /// Screenshots of the window: requested from eframe, delivered through a channel (a frame or more later),
 /// then saved as PNG through [`Files`].
 #[derive(Debug)]
@@ -97,7 +86,8 @@ pub struct YawlabApp {
     settings: Settings,
     /// The last settings whose numbers were all finite.
     last_finite: Settings,
-    sent: Sent,
+    /// What the live run was last told, to send only what changed.
+    sent: Settings,
     /// Set when the manoeuvre must start over (new input kind, preset, reset button).
     reset_pending: bool,
     backend: Backend,
@@ -209,14 +199,7 @@ impl YawlabApp {
     }
 
     fn from_parts(settings: Settings, backend: Backend, clock: Clock) -> Self {
-        let sent = Sent {
-            params: settings.params.clone(),
-            input: settings.input_spec(),
-            kind: settings.input.kind,
-            models: settings.models,
-            time_scale: settings.time_scale,
-            paused: settings.paused,
-        };
+        let sent = settings.clone();
         let mut app = Self {
             last_finite: settings.clone(),
             settings,
@@ -398,13 +381,13 @@ impl YawlabApp {
         if s.params != self.sent.params {
             commands.push(Command::SetVehicle(Box::new(s.params.clone())));
         }
-        if input != self.sent.input {
+        if input != self.sent.input_spec() {
             commands.push(Command::SetInput(input.clone()));
         }
         if s.models != self.sent.models {
             commands.push(Command::SetModels(s.models));
         }
-        if s.input.kind != self.sent.kind {
+        if s.input.kind != self.sent.input.kind {
             self.reset_pending = true;
         }
         if (s.time_scale - self.sent.time_scale).abs() > f64::EPSILON {
@@ -422,14 +405,7 @@ impl YawlabApp {
             return;
         }
         if commands.into_iter().all(|c| self.backend.send(c)) {
-            self.sent = Sent {
-                params: s.params.clone(),
-                input,
-                kind: s.input.kind,
-                models: s.models,
-                time_scale: s.time_scale,
-                paused: s.paused,
-            };
+            self.sent = s.clone();
             self.reset_pending = false;
             self.refused = None;
         } else {
@@ -786,7 +762,7 @@ impl YawlabApp {
                 time_plots_ui(ui, &mut self.plots, &series, self.status.t_s);
             }
             PlotTab::Bode => {
-                let sine = self.sent.input.sine_frequency_hz();
+                let sine = self.sent.input_spec().sine_frequency_hz();
                 if let Some(figures) = self.figures.get(&self.settings.params) {
                     bode_ui(ui, &mut self.plots, figures, sine);
                 }
