@@ -368,20 +368,24 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
     let shown: Vec<(usize, Tf)> = Tf::ALL.iter().copied().enumerate().filter(|(i, _)| state.bode[*i]).collect();
     let gain_db = state.gain_db;
     let gain_label = if gain_db { "gain (dB)" } else { "gain" };
-    Plot::new("bode gain")
-        .show_background(false)
-        .height(height)
+    // Gain over phase, on one log-frequency axis (linked, so a pan or zoom of one moves both).
+    let frequency_plot = |id: &'static str| {
+        Plot::new(id)
+            .show_background(false)
+            .height(height)
+            .x_grid_spacer(log_grid)
+            .x_axis_formatter(decade_label)
+            .link_axis(egui::Id::unique("bode frequency"), [true, false])
+            .link_cursor(egui::Id::unique("bode frequency"), [true, false])
+            .y_axis_min_width(AXIS_WIDTH_PT)
+            .default_x_bounds(x_bounds.0, x_bounds.1)
+    };
+    frequency_plot("bode gain")
         .legend(Legend::default().position(egui_plot::Corner::RightTop))
-        .x_grid_spacer(log_grid)
-        .x_axis_formatter(decade_label)
-        .link_axis(egui::Id::unique("bode frequency"), [true, false])
-        .link_cursor(egui::Id::unique("bode frequency"), [true, false])
         .show_axes([false, true])
         .y_axis_label(gain_label)
         .y_grid_spacer(value_grid)
         .y_axis_formatter(tick_label)
-        .y_axis_min_width(AXIS_WIDTH_PT)
-        .default_x_bounds(x_bounds.0, x_bounds.1)
         .label_formatter(|hover| log_f_label(hover, "gain", 4))
         .show(ui, |plot_ui| {
             for &(i, tf) in &shown {
@@ -398,17 +402,9 @@ pub fn bode_ui(ui: &mut egui::Ui, state: &mut PlotState, figures: &Figures, sine
             }
             markers(plot_ui);
         });
-    Plot::new("bode phase")
-        .show_background(false)
-        .height(height)
-        .x_grid_spacer(log_grid)
-        .x_axis_formatter(decade_label)
+    frequency_plot("bode phase")
         .x_axis_label("frequency (Hz)")
-        .link_axis(egui::Id::unique("bode frequency"), [true, false])
-        .link_cursor(egui::Id::unique("bode frequency"), [true, false])
         .y_axis_label("phase (deg)")
-        .y_axis_min_width(AXIS_WIDTH_PT)
-        .default_x_bounds(x_bounds.0, x_bounds.1)
         .y_grid_spacer(egui_plot::uniform_grid_spacer(|_| [15.0, 45.0, 90.0]))
         .label_formatter(|hover| log_f_label(hover, "phase (deg)", 1))
         .show(ui, |plot_ui| {
