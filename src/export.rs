@@ -50,6 +50,18 @@ pub fn trace_row(s: &Sample) -> [f64; 13] {
     ]
 }
 
+/// Appends `values` to `line`, comma-separated, each in full (shortest round-trip) precision: how every
+/// CSV yawlab writes spells its numbers.
+pub fn push_csv_numbers(line: &mut String, values: &[f64]) {
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            line.push(',');
+        }
+        // Writing into a String cannot fail.
+        let _ = write!(line, "{v}");
+    }
+}
+
 /// CSV of several labelled traces in one table: the header [`TRACE_COLUMNS`] then [`MODEL_COLUMN`], then
 /// each trace's samples in the order given, every row ending in its trace's label. Numbers are written in
 /// full (shortest round-trip) precision, as `yawlab simulate --csv` writes them.
@@ -66,10 +78,8 @@ where
     for (label, samples) in traces {
         let label = label.as_ref();
         for s in samples {
-            for v in trace_row(s) {
-                // Writing into a String cannot fail.
-                let _ = write!(text, "{v},");
-            }
+            push_csv_numbers(&mut text, &trace_row(s));
+            text.push(',');
             text.push_str(label);
             text.push('\n');
         }

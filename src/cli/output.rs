@@ -44,9 +44,15 @@ impl CsvWriter {
 
     /// Writes one row of numbers.
     pub fn row(&mut self, values: &[f64]) -> anyhow::Result<()> {
-        let mut buffer = number_line(values);
+        let mut buffer = String::with_capacity(values.len() * 20);
+        yawlab::export::push_csv_numbers(&mut buffer, values);
         buffer.push('\n');
         self.out.write_all(buffer.as_bytes()).with_context(|| self.context())
+    }
+
+    /// Writes one row of ready-made cells.
+    pub fn cells(&mut self, cells: &[String]) -> anyhow::Result<()> {
+        self.line(cells.iter().map(String::as_str))
     }
 
     fn line<'a>(&mut self, cells: impl Iterator<Item = &'a str>) -> anyhow::Result<()> {
@@ -65,19 +71,6 @@ impl CsvWriter {
     }
 }
 
-/// Numbers joined by commas, each in shortest round-trip form.
-fn number_line(values: &[f64]) -> String {
-    use std::fmt::Write as _;
-    let mut line = String::with_capacity(values.len() * 20);
-    for (i, v) in values.iter().enumerate() {
-        if i > 0 {
-            line.push(',');
-        }
-        let _ = write!(line, "{v}");
-    }
-    line
-}
-
 /// Writes CSV to `dest` (`-` for stdout): a header line, then one line per row, numbers in full
 /// (shortest round-trip) precision.
 pub fn write_csv(dest: &str, headers: &[&str], rows: &[Vec<f64>]) -> anyhow::Result<()> {
@@ -90,18 +83,11 @@ pub fn write_csv(dest: &str, headers: &[&str], rows: &[Vec<f64>]) -> anyhow::Res
 
 /// Writes CSV of ready-made cells (an empty cell for a value that does not exist).
 pub fn write_csv_cells(dest: &str, headers: &[&str], rows: &[Vec<String>]) -> anyhow::Result<()> {
-    let mut text = headers.join(",");
-    text.push('\n');
+    let mut writer = CsvWriter::create(dest, headers)?;
     for row in rows {
-        text.push_str(&row.join(","));
-        text.push('\n');
+        writer.cells(row)?;
     }
-    if dest == "-" {
-        std::io::stdout().lock().write_all(text.as_bytes()).context("cannot write to stdout")?;
-    } else {
-        std::fs::write(dest, text).with_context(|| format!("cannot write {dest}"))?;
-    }
-    Ok(())
+    writer.finish()
 }
 
 /// Prints a JSON value, pretty.
