@@ -156,8 +156,7 @@ fn print_metrics(h: &HandlingFigures, per_speed: &[(SpeedFigures, SteadyStateGai
         .iter()
         .map(|(f, g)| {
             let s = &g.steer;
-            // rad/rad and (rad/s)/rad read the same in degrees.
-            let deg = |x: Option<f64>| x;
+            // rad/rad and (rad/s)/rad read the same in degrees: the gains are printed as they are.
             let poles: Vec<String> = f.poles.iter().map(|p| format!("{:.3}{:+.3}j", p.re, p.im)).collect();
             vec![
                 format!("{:.2}", mps_to_kmh(f.speed_mps)),
@@ -165,10 +164,10 @@ fn print_metrics(h: &HandlingFigures, per_speed: &[(SpeedFigures, SteadyStateGai
                 cell(f.damping_ratio, 3),
                 if f.stable { "yes".into() } else { "NO".into() },
                 poles.join(" "),
-                cell(deg(s.sideslip_rad), 4),
-                cell(deg(s.yaw_rate_radps), 4),
-                cell(deg(s.front_slip_rad), 4),
-                cell(deg(s.rear_slip_rad), 4),
+                cell(s.sideslip_rad, 4),
+                cell(s.yaw_rate_radps, 4),
+                cell(s.front_slip_rad, 4),
+                cell(s.rear_slip_rad, 4),
                 cell(s.lateral_accel_g.map(|x| x * 1f64.to_radians()), 4),
             ]
         })

@@ -754,7 +754,8 @@ impl Mesh<'_> {
     }
 }
 
-fn rgba8(colour: [f32; 4]) -> [u8; 4] {
+/// An sRGB colour with components in 0..=1 as bytes.
+pub(crate) fn rgba8(colour: [f32; 4]) -> [u8; 4] {
     colour.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 

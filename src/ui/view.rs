@@ -91,7 +91,7 @@ pub fn model_colour(kind: ModelKind) -> [f32; 4] {
 /// A model's colour for egui.
 #[must_use]
 pub fn model_colour32(kind: ModelKind) -> Color32 {
-    let [r, g, b, a] = model_colour(kind).map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+    let [r, g, b, a] = crate::render::top_down::rgba8(model_colour(kind));
     Color32::from_rgba_unmultiplied(r, g, b, a)
 }
 
