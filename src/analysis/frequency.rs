@@ -114,11 +114,20 @@ pub fn bode(tf: &TransferFunction, freqs_hz: &[f64]) -> Vec<BodePoint> {
         .iter()
         .map(|&freq_hz| {
             let omega = TAU * freq_hz;
-            let gain = (norm_sqr_jw(n, omega) / norm_sqr_jw(d, omega)).sqrt();
-            let phase = arg_jw(n, omega) - arg_jw(d, omega) + offset;
-            BodePoint { freq_hz, gain, phase_deg: phase.to_degrees() }
+            point(freq_hz, omega, n, arg_jw(d, omega), norm_sqr_jw(d, omega), offset)
         })
         .collect()
+}
+
+/// One Bode point from the numerator's coefficients `n` and, at ω, the denominator's argument and |D(jω)|²
+/// (computed once for all transfer functions that share it); `offset` from [`phase_offset`].
+#[inline]
+fn point(freq_hz: f64, omega: f64, n: &[f64; 3], den_arg: f64, den_norm_sqr: f64, offset: f64) -> BodePoint {
+    BodePoint {
+        freq_hz,
+        gain: (norm_sqr_jw(n, omega) / den_norm_sqr).sqrt(),
+        phase_deg: (arg_jw(n, omega) - den_arg + offset).to_degrees(),
+    }
 }
 
 #[inline]
@@ -134,26 +143,24 @@ fn norm_sqr_jw(c: &[f64; 3], omega: f64) -> f64 {
 pub fn bode_all(analysis: &LinearAnalysis, tfs: &[Tf], freqs_hz: &[f64]) -> Vec<Vec<BodePoint>> {
     let den = analysis.characteristic_polynomial();
     let d = &den.coeffs;
-    let omegas: Vec<f64> = freqs_hz.iter().map(|f| TAU * f).collect();
-    let den_arg: Vec<f64> = omegas.iter().map(|&w| arg_jw(d, w)).collect();
-    let den_norm_sqr: Vec<f64> = omegas.iter().map(|&w| norm_sqr_jw(d, w)).collect();
-    let (mut gain, mut phase) = (vec![0.0; omegas.len()], vec![0.0; omegas.len()]);
+    // Per frequency: (ω, arg D(jω), |D(jω)|²).
+    let at: Vec<(f64, f64, f64)> = freqs_hz
+        .iter()
+        .map(|f| {
+            let w = TAU * f;
+            (w, arg_jw(d, w), norm_sqr_jw(d, w))
+        })
+        .collect();
     tfs.iter()
         .map(|&tf| {
             let num = analysis.numerator(tf);
-            let n = &num.coeffs;
             let offset = phase_offset(&num, &den);
-            let n = *n;
-            for (((g, p), &w), (&da, &dn)) in
-                gain.iter_mut().zip(phase.iter_mut()).zip(&omegas).zip(den_arg.iter().zip(&den_norm_sqr))
-            {
-                *g = (norm_sqr_jw(&n, w) / dn).sqrt();
-                *p = (arg_jw(&n, w) - da + offset).to_degrees();
-            }
             freqs_hz
                 .iter()
-                .zip(gain.iter().zip(&phase))
-                .map(|(&freq_hz, (&gain, &phase_deg))| BodePoint { freq_hz, gain, phase_deg })
+                .zip(&at)
+                .map(|(&freq_hz, &(w, den_arg, den_norm_sqr))| {
+                    point(freq_hz, w, &num.coeffs, den_arg, den_norm_sqr, offset)
+                })
                 .collect()
         })
         .collect()
