@@ -17,9 +17,10 @@ use yawlab::render::gpu::headless_device;
 use yawlab::render::offscreen::{OFFSCREEN_FORMAT, OffscreenTarget, egui_raw_input, egui_renderer, render_egui};
 use yawlab::render::top_down::{TopDownResources, tessellate};
 use yawlab::scenario::{InputKind, Scenario};
+use yawlab::sim::live::RunSpec;
 use yawlab::sim::standard::{StandardTest, StandardTestKind};
 use yawlab::ui::tests_panel::{TestsPanel, UNITS_PER_FRAME};
-use yawlab::ui::view::{CarInput, build_scene};
+use yawlab::ui::view::{CarInput, RunLook, build_scene};
 use yawlab::ui::{PlotTab, Settings, YawlabApp};
 
 const W: u32 = 1280;
@@ -90,9 +91,11 @@ fn frame_cpu(c: &mut Criterion) {
     let view = *app.view();
     let view = yawlab::ui::view::ViewState { camera: view.drawn_camera, ..view };
     let params = app.settings().params.clone();
+    let looks = [ModelKind::Linear, ModelKind::Nonlinear].map(|kind| RunLook::of(&RunSpec::own(kind), 0));
     let cars: Vec<CarInput<'_>> = [ModelKind::Linear, ModelKind::Nonlinear]
         .into_iter()
-        .map(|kind| CarInput { kind, history: app.history(kind), stopped: false })
+        .zip(&looks)
+        .map(|(kind, look)| CarInput { kind, look, history: app.history(kind), stopped: false })
         .collect();
     let mut vertices = Vec::new();
     c.bench_function("frame/top_down_scene_build_and_tessellate", |b| {

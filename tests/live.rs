@@ -6,8 +6,8 @@
 
 use std::time::Duration;
 
-use yawlab::model::{Model, ModelKind, VehicleParams, kmh_to_mps};
-use yawlab::sim::live::{Batch, Command, LIVE_DT_S, LiveRun, ModelChoice};
+use yawlab::model::{Model, ModelKind, Relaxation, TirText, TireChoice, VehicleParams, kmh_to_mps};
+use yawlab::sim::live::{Batch, Command, LIVE_DT_S, LiveRun, ModelChoice, RunSpec, TireSet};
 use yawlab::sim::thread::{Event, SimThread};
 use yawlab::sim::{InputSpec, Sample, Simulation, SteerProfile, SteerShape};
 
@@ -117,8 +117,8 @@ fn commands_apply_between_steps_and_restarts_bump_the_generation() {
     assert_eq!(b.samples(ModelKind::Linear).len(), 1);
     assert_eq!(b.samples(ModelKind::Linear)[0].t_s, 0.0);
     assert_eq!(b.samples(ModelKind::Linear)[0].r_radps, 0.0);
-    // Both models run on the same input after SetModels.
-    run.apply(Command::SetModels(ModelChoice::Both)).unwrap();
+    // Both models run on the same input after SetRuns.
+    run.apply(Command::SetRuns(ModelChoice::Both.runs())).unwrap();
     run.apply(Command::SetPaused(false)).unwrap();
     run.advance(0.1);
     let b = run.take_batch();
@@ -275,4 +275,106 @@ fn a_panic_in_a_step_on_the_sim_thread_is_reported_and_the_thread_goes_on() {
         "a running batch past 0.2 s",
         &mut |e| matches!(e, Event::Batch(b) if b.status.t_s > 0.2 && !b.status.paused),
     );
+}
+
+/// The three runs an engineer compares: the linear car, the non-linear car on the thesis' Radt tire, and
+/// the same car on the shipped MF 5.2 tire (both axles), in that order.
+fn three_runs() -> Vec<RunSpec> {
+    let (name, text) = yawlab::model::SHIPPED_TIRES[0];
+    let mf52 = yawlab::model::read_tir(&TirText { name: name.to_owned(), text: text.to_owned() }).unwrap();
+    let tire = TireChoice::tir(name, mf52);
+    let mut runs = ModelChoice::Both.runs();
+    runs.push(RunSpec::on(
+        ModelKind::Nonlinear,
+        TireSet { label: "MF 5.2".to_owned(), front: Some(tire.clone()), rear: Some(tire) },
+    ));
+    runs
+}
+
+/// The offline reference of one run: its own `Simulation` of the vehicle on its tires.
+fn offline_run(spec: &RunSpec, n: usize) -> Vec<Sample> {
+    let (params, input) = scripted();
+    let mut sim = Simulation::new(Model::new(spec.kind, &spec.vehicle(&params)).unwrap(), input);
+    let mut out = vec![sim.sample()];
+    for _ in 0..n {
+        sim.step(LIVE_DT_S);
+        out.push(sim.sample());
+    }
+    out
+}
+
+#[test]
+fn three_runs_side_by_side_are_each_their_own_offline_run_on_the_thread_and_frame_by_frame() {
+    let (params, input) = scripted();
+    let runs = three_runs();
+    // Frame by frame, as the browser steps.
+    let mut framed = LiveRun::new(params.clone(), input.clone(), runs.clone()).unwrap();
+    let frames = [0.0167, 0.0401, 0.007, 0.0333];
+    let mut batches = Vec::new();
+    for i in 0..120 {
+        framed.advance(frames[i % frames.len()]);
+        batches.push(framed.take_batch());
+    }
+    // On the thread.
+    let thread = SimThread::spawn(LiveRun::new(params, input, runs.clone()).unwrap(), || {}).unwrap();
+    assert!(thread.send(Command::SetTimeScale(4.0)));
+    let mut from_thread = Vec::new();
+    while from_thread.last().is_none_or(|b: &Batch| b.status.t_s < 2.0) {
+        match thread.recv_timeout(Duration::from_secs(10)).expect("the thread sends batches") {
+            Event::Batch(b) => from_thread.push(b),
+            Event::Refused(e) => panic!("{e}"),
+            Event::Fault(f) => panic!("{f}"),
+        }
+    }
+    let status = framed.status();
+    assert_eq!(status.runs.iter().map(|r| r.spec.clone()).collect::<Vec<_>>(), runs, "the runs, in order");
+    let mut traces = Vec::new();
+    for (i, spec) in runs.iter().enumerate() {
+        let live: Vec<Sample> = batches.iter().flat_map(|b| b.runs[i].iter().copied()).collect();
+        let reference = offline_run(spec, live.len() - 1);
+        assert!(live.len() > 1500, "{}", live.len());
+        assert_eq!(live, reference, "{} frame by frame", spec.name());
+        let threaded: Vec<Sample> = from_thread.iter().flat_map(|b| b.runs[i].iter().copied()).collect();
+        let long = offline_run(spec, threaded.len() - 1);
+        assert_eq!(threaded, long, "{} on the thread", spec.name());
+        traces.push(live);
+    }
+    // Three different cars: the MF 5.2 tire is not the Radt tire, and neither is the linear one.
+    let peak_r = |t: &[Sample]| t.iter().map(|s| s.r_radps.abs()).fold(0.0, f64::max);
+    let (lin, radt, mf52) = (peak_r(&traces[0]), peak_r(&traces[1]), peak_r(&traces[2]));
+    assert!((radt - mf52).abs() > 1e-3 * radt && (lin - radt).abs() > 1e-3 * lin, "{lin} {radt} {mf52}");
+}
+
+#[test]
+fn a_fourth_run_is_an_entry_in_the_list_and_a_vehicle_change_reaches_every_run() {
+    let (params, input) = scripted();
+    let mut runs = three_runs();
+    runs.push(RunSpec::on(
+        ModelKind::Linear,
+        TireSet {
+            label: "lagging".to_owned(),
+            front: Some(TireChoice { relaxation: Relaxation::LengthM(0.5), ..TireChoice::linear() }),
+            rear: Some(TireChoice { relaxation: Relaxation::LengthM(0.5), ..TireChoice::linear() }),
+        },
+    ));
+    let mut run = LiveRun::new(params.clone(), input.clone(), ModelChoice::Linear).unwrap();
+    run.apply(Command::SetRuns(runs.clone())).unwrap();
+    let faster = params.with_speed_mps(kmh_to_mps(90.0));
+    run.apply(Command::SetVehicle(Box::new(faster.clone()))).unwrap();
+    for _ in 0..40 {
+        run.advance(0.025);
+    }
+    let batch = run.take_batch();
+    assert_eq!(batch.runs.len(), 4);
+    for (i, spec) in runs.iter().enumerate() {
+        let mut sim = Simulation::new(Model::new(spec.kind, &spec.vehicle(&faster)).unwrap(), input.clone());
+        let mut reference = vec![sim.sample()];
+        for _ in 1..batch.runs[i].len() {
+            sim.step(LIVE_DT_S);
+            reference.push(sim.sample());
+        }
+        assert_eq!(batch.runs[i], reference, "{}", spec.name());
+    }
+    // The lag makes the fourth a car of its own: four states of tire and body where the linear car has two.
+    assert_ne!(batch.runs[3], batch.runs[0]);
 }

@@ -14,11 +14,11 @@ use std::sync::Arc;
 use proptest::prelude::*;
 use proptest::test_runner::Config as ProptestConfig;
 use yawlab::analysis::{LinearAnalysis, SteadyStateGains, Tf, bode};
-use yawlab::model::{GRAVITY_MPS2, Model, ModelKind, VehicleParams, kmh_to_mps};
+use yawlab::model::{GRAVITY_MPS2, Model, ModelKind, TireChoice, VehicleParams, kmh_to_mps};
 use yawlab::scenario::{Disturbance, InputKind, OpenSteer, Scenario, Steering, VehicleChoice};
 use yawlab::sim::course::{BodyBox, CourseSpec, IsoLaneChange, Side, SlalomSpec};
 use yawlab::sim::driver::{DriverSpec, PreviewDriver};
-use yawlab::sim::live::ModelChoice;
+use yawlab::sim::live::{ModelChoice, RunSpec, TireSet};
 use yawlab::sim::{
     InputComponent, InputSpec, Method, RunOptions, Sample, SteerHistory, SteerProfile, SteerShape, Tolerances,
     Trajectory, run, summarize,
@@ -110,8 +110,8 @@ fn vehicle() -> impl Strategy<Value = VehicleParams> {
                 body_length_m: l + overhang,
                 tire,
                 // The thesis' Radt tire on both axles, as every vehicle file without tire tables.
-                front_tire: yawlab::model::TireChoice::default(),
-                rear_tire: yawlab::model::TireChoice::default(),
+                front_tire: TireChoice::default(),
+                rear_tire: TireChoice::default(),
             })
         })
         .prop_filter("VehicleParams::validate", |p| p.validate().is_ok())
@@ -868,8 +868,52 @@ fn driver() -> impl Strategy<Value = DriverSpec> {
     })
 }
 
-/// A scenario: a preset or an inline car, a speed or the car's own, any models, a course or none, an
-/// open-loop steer, a driver (with a course) or nobody, and disturbances over the allowed ranges.
+/// The shipped MF 5.2 tire, read once.
+fn shipped_mf52() -> TireChoice {
+    let (name, text) = yawlab::model::SHIPPED_TIRES[0];
+    let params =
+        yawlab::model::read_tir(&yawlab::model::TirText { name: name.to_owned(), text: text.to_owned() }).unwrap();
+    TireChoice::tir(name, params)
+}
+
+/// An axle's tire for a run beside the models: the vehicle's (none), Radt, linear, the shipped MF 5.2
+/// tire, or Radt with a relaxation length long enough for any speed up to 300 km/h.
+fn run_tire() -> impl Strategy<Value = Option<TireChoice>> {
+    prop_oneof![
+        Just(None),
+        Just(Some(TireChoice::radt())),
+        Just(Some(TireChoice::linear())),
+        Just(Some(shipped_mf52())),
+        (0.1..=1.0f64).prop_map(|sigma| Some(TireChoice {
+            relaxation: yawlab::model::Relaxation::LengthM(sigma),
+            ..TireChoice::radt()
+        })),
+    ]
+}
+
+/// `choice` with an MF 5.2 tire's `source` blanked: a written file carries the coefficients inline and says
+/// so instead of the `.tir` path they came from.
+fn sourceless(choice: &Option<TireChoice>) -> Option<TireChoice> {
+    let mut choice = choice.clone();
+    if let Some(TireChoice { kind: yawlab::model::TireKind::Tir(tir), .. }) = &mut choice {
+        tir.source.clear();
+    }
+    choice
+}
+
+/// Up to three runs beside the models, each a model on other tires with a name a legend can show.
+fn extra_runs() -> impl Strategy<Value = Vec<RunSpec>> {
+    let kind = prop_oneof![Just(ModelKind::Linear), Just(ModelKind::Nonlinear)];
+    prop::collection::vec(
+        (kind, "[a-zA-Z0-9][a-zA-Z0-9 .°'/-]{0,39}", run_tire(), run_tire())
+            .prop_map(|(kind, label, front, rear)| RunSpec::on(kind, TireSet { label, front, rear })),
+        0..=3,
+    )
+}
+
+/// A scenario: a preset or an inline car, a speed or the car's own, any models and runs beside them, a
+/// course or none, an open-loop steer, a driver (with a course) or nobody, and disturbances over the
+/// allowed ranges.
 fn scenario() -> impl Strategy<Value = Scenario> {
     let car = prop_oneof![
         prop::sample::select(yawlab::model::preset_names()).prop_map(|n| VehicleChoice::Preset(n.to_owned())),
@@ -890,27 +934,31 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         1.0..=100.0f64,
         prop::option::of(0.1..=60.0f64),
         0..3u8,
+        extra_runs(),
     )
-        .prop_flat_map(|(title, vehicle, speed_mps, models, course, disturbance, ratio, duration_s, who)| {
-            let slalom = matches!(course, Some(CourseSpec::Slalom(_)));
-            let steering = match (who, &course) {
-                (0, _) => Just(Steering::None).boxed(),
-                (1, Some(_)) => driver().prop_map(Steering::Driver).boxed(),
-                _ => open_steer(slalom).prop_map(Steering::Open).boxed(),
-            };
-            steering.prop_map(move |steering| Scenario {
-                title: title.clone(),
-                vehicle: vehicle.clone(),
-                speed_mps,
-                models,
-                course: course.clone(),
-                steering,
-                disturbance,
-                steering_ratio: ratio,
-                duration_s,
-                test: None,
-            })
-        })
+        .prop_flat_map(
+            |(title, vehicle, speed_mps, models, course, disturbance, ratio, duration_s, who, extra_runs)| {
+                let slalom = matches!(course, Some(CourseSpec::Slalom(_)));
+                let steering = match (who, &course) {
+                    (0, _) => Just(Steering::None).boxed(),
+                    (1, Some(_)) => driver().prop_map(Steering::Driver).boxed(),
+                    _ => open_steer(slalom).prop_map(Steering::Open).boxed(),
+                };
+                steering.prop_map(move |steering| Scenario {
+                    title: title.clone(),
+                    vehicle: vehicle.clone(),
+                    speed_mps,
+                    models,
+                    extra_runs: extra_runs.clone(),
+                    course: course.clone(),
+                    steering,
+                    disturbance,
+                    steering_ratio: ratio,
+                    duration_s,
+                    test: None,
+                })
+            },
+        )
 }
 
 /// A two-second history for scenarios that replay one.
@@ -928,11 +976,12 @@ proptest! {
         prop_assume!(s.validate().is_ok() && s.vehicle().is_ok());
         let plan = s.plan(Some(&fixed_history())).unwrap();
         prop_assert!(plan.duration_s.is_finite() && plan.duration_s > 0.0);
-        for &kind in plan.models.kinds() {
+        prop_assert_eq!(plan.runs.len(), plan.models.kinds().len() + s.extra_runs.len());
+        for run in &plan.runs {
             let options = RunOptions { duration_s: plan.duration_s.min(0.5), output_step_s: 0.01, method: Method::Rk23(Tolerances::default()) };
-            let trajectory = run_model(kind, &plan.params, &plan.input, &options);
+            let trajectory = run_model(run.kind, &run.vehicle(&plan.params), &plan.input, &options);
             for sample in &trajectory.samples {
-                prop_assert!(values(sample).iter().all(|v| v.is_finite()), "{kind:?}: {sample:?}");
+                prop_assert!(values(sample).iter().all(|v| v.is_finite()), "{}: {sample:?}", run.name());
             }
         }
     }
@@ -998,6 +1047,16 @@ proptest! {
             prop_assert!(close12(a, b));
         }
         prop_assert_eq!(s.models, back.models);
+        // The runs beside the models come back whole: model, name and each axle's tire (an MF 5.2 tire's
+        // coefficients inline, their shortest decimals exact).
+        prop_assert_eq!(back.extra_runs.len(), s.extra_runs.len());
+        for (a, b) in s.extra_runs.iter().zip(&back.extra_runs) {
+            prop_assert_eq!(a.kind, b.kind);
+            let (ta, tb) = (a.tires.as_deref().unwrap(), b.tires.as_deref().unwrap());
+            prop_assert_eq!(&ta.label, &tb.label);
+            prop_assert_eq!(sourceless(&ta.front), sourceless(&tb.front), "front tire of {}\n{}", ta.label, text);
+            prop_assert_eq!(sourceless(&ta.rear), sourceless(&tb.rear), "rear tire of {}", ta.label);
+        }
         prop_assert_eq!(&s.course, &back.course);
         match (&s.steering, &back.steering) {
             (Steering::None, Steering::None) => {}

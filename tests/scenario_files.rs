@@ -4,10 +4,26 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use yawlab::model::{VehicleParams, kmh_to_mps};
+use yawlab::model::{TirText, TireKind, VehicleParams, kmh_to_mps};
 use yawlab::scenario::{InputKind, SHIPPED, Scenario, Steering, VehicleChoice, shipped};
 use yawlab::sim::course::CourseSpec;
 use yawlab::sim::driver::DriverSpec;
+
+/// `s` with every `.tir` tire's `source` blanked: a written scenario carries an MF 5.2 tire's coefficients
+/// inline (so it reads back without the `.tir` file), and says so instead of the file's path.
+fn without_tire_sources(mut s: Scenario) -> Scenario {
+    for run in &mut s.extra_runs {
+        if let Some(tires) = &mut run.tires {
+            let tires = std::sync::Arc::make_mut(tires);
+            for choice in [&mut tires.front, &mut tires.rear].into_iter().flatten() {
+                if let TireKind::Tir(tir) = &mut choice.kind {
+                    tir.source.clear();
+                }
+            }
+        }
+    }
+    s
+}
 
 #[test]
 fn every_shipped_scenario_reads_plans_and_round_trips() {
@@ -16,7 +32,7 @@ fn every_shipped_scenario_reads_plans_and_round_trips() {
         s.plan(None).unwrap_or_else(|e| panic!("{name}: {e}"));
         let text = s.to_toml_string();
         let back = Scenario::from_toml_str(&text, "written.toml").unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
-        assert_eq!(back, s, "{name}:\n{text}");
+        assert_eq!(without_tire_sources(back), without_tire_sources(s), "{name}:\n{text}");
     }
 }
 
@@ -71,4 +87,36 @@ fn bad_scenario_files_are_refused_with_file_line_and_key() {
     assert!(e.starts_with("bad.toml:2:") && e.contains("vehicle.mass_kg = -3"), "{e}");
     let e = refused("[driver]\nkind = \"preview\"\n");
     assert!(e.contains("driver") && e.contains("[course]"), "{e}");
+}
+
+#[test]
+fn runs_beside_the_models_read_with_their_tires_and_bad_ones_name_their_table() {
+    // The shipped three-tire scenario: the models on the vehicle's tires, then a third run on the shipped
+    // MF 5.2 tire, read from the `.tir` file the scenario names (the coefficients compared to the file's).
+    let s = shipped("three-tires-ramp-step-100kmh").unwrap();
+    let runs = s.runs();
+    assert_eq!(runs.iter().map(|r| r.name().into_owned()).collect::<Vec<_>>(), [
+        "linear",
+        "nonlinear",
+        "nonlinear:MF 5.2 245/40 R18"
+    ]);
+    let (name, text) = yawlab::model::SHIPPED_TIRES[0];
+    let file = yawlab::model::read_tir(&TirText { name: name.to_owned(), text: text.to_owned() }).unwrap();
+    let tires = runs[2].tires.as_deref().unwrap();
+    for choice in [&tires.front, &tires.rear] {
+        let Some(TireKind::Tir(tir)) = choice.as_ref().map(|c| &c.kind) else { panic!("{choice:?}") };
+        assert_eq!(tir.params, file);
+    }
+    // Refusals name the file, the line of the run's key, and the key as the file spells it.
+    let e = refused("[[run]]\nlabel = \"a\"\n[[run]]\nlabel = \"b\"\nfront_tire = { file = \"x.tir\" }\n");
+    assert!(e.starts_with("bad.toml:5:") && e.contains("run.2.front_tire.file") && e.contains("x.tir"), "{e}");
+    let e = refused("[[run]]\nlabel = \"a, b\"\n");
+    assert!(e.starts_with("bad.toml:2:") && e.contains("run.1.label") && e.contains("no comma"), "{e}");
+    let e = refused("[[run]]\nlabel = \"lag\"\nrear_tire = { kind = \"radt\", relaxation_length_m = -1 }\n");
+    assert!(e.starts_with("bad.toml:3:") && e.contains("run.1.rear_tire.relaxation_length_m = -1"), "{e}");
+    let e = refused("[[run]]\nlabel = \"a\"\nmodel = \"quadratic\"\n");
+    assert!(e.starts_with("bad.toml:3:") && e.contains("quadratic"), "{e}");
+    let many: String = (1..=7).map(|i| format!("[[run]]\nlabel = \"r{i}\"\n")).collect();
+    let e = refused(&many);
+    assert!(e.contains("run = 7") && e.contains("at most 6"), "{e}");
 }

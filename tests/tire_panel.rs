@@ -15,7 +15,7 @@ use yawlab::model::{Model, ModelKind, TireChoice, TireKind, VehicleParams, kmh_t
 use yawlab::render::gpu;
 use yawlab::sim::{InputSpec, Sample, Simulation, SteerProfile, SteerShape};
 use yawlab::tire::{RadtMagicParams, RadtMagicTire, TireModel, TirePoint};
-use yawlab::ui::tire_panel::{RunPoint, TireCurves, TirePanelShown, TirePanelState, TireView, tire_panel_ui};
+use yawlab::ui::tire_panel::{CurveSet, RunPoint, TireCurves, TirePanelShown, TirePanelState, TireView, tire_panel_ui};
 
 const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
@@ -70,10 +70,16 @@ fn harness(test: PanelTest, gpu: bool) -> Harness<'static, PanelTest> {
             let fill = ui.visuals().panel_fill;
             ui.painter().rect_filled(ui.max_rect(), 0.0, fill);
             let runs = [
-                RunPoint { label: "linear", colour: Color32::from_rgb(30, 120, 220), sample: &t.samples[0] },
-                RunPoint { label: "non-linear", colour: Color32::from_rgb(220, 80, 30), sample: &t.samples[1] },
+                RunPoint { curves: 0, label: "linear", colour: Color32::from_rgb(30, 120, 220), sample: &t.samples[0] },
+                RunPoint {
+                    curves: 0,
+                    label: "non-linear",
+                    colour: Color32::from_rgb(220, 80, 30),
+                    sample: &t.samples[1],
+                },
             ];
-            t.shown = tire_panel_ui(ui, &mut t.panel, &t.curves, &runs, t.fitted.as_deref());
+            let sets = [CurveSet { curves: &t.curves, run: None }];
+            t.shown = tire_panel_ui(ui, &mut t.panel, &sets, &runs, t.fitted.as_deref());
         },
         test,
     )

@@ -109,9 +109,9 @@ fn drive_scenario(args: &DriveArgs) -> anyhow::Result<Scenario> {
 }
 
 /// A run's figures as JSON, with exactly the documented keys (in display units).
-fn run_json(kind: ModelKind, r: &CourseResult, limit: Option<&LimitSpeed>) -> Value {
+fn run_json(name: &str, r: &CourseResult, limit: Option<&LimitSpeed>) -> Value {
     let mut m = Map::new();
-    m.insert("model".into(), json!(kind.name()));
+    m.insert("model".into(), json!(name));
     m.insert("passed".into(), json!(r.passed));
     m.insert("cones_struck".into(), json!(r.cones_struck.iter().map(|s| s.cone).collect::<Vec<_>>()));
     m.insert("gates_missed".into(), json!(r.gates_missed));
@@ -162,23 +162,30 @@ pub fn run(args: &DriveArgs) -> anyhow::Result<()> {
     let Some(course) = plan.course.clone() else {
         anyhow::bail!("the scenario has no course to drive");
     };
-    let kinds = plan.models.kinds();
-    let runs: Vec<_> = kinds
+    let runs: Vec<_> = plan
+        .runs
         .iter()
-        .map(|&kind| Ok((kind, scenario.drive(&plan.params, kind, &course, history.as_ref(), args.csv.is_some())?)))
+        .map(|spec| {
+            let params = spec.vehicle(&plan.params);
+            Ok((spec.name(), scenario.drive(&params, spec.kind, &course, history.as_ref(), args.csv.is_some())?))
+        })
         .collect::<anyhow::Result<_>>()?;
-    let limits: Vec<Option<LimitSpeed>> = kinds
+    let limits: Vec<Option<LimitSpeed>> = plan
+        .runs
         .par_iter()
-        .map(|&kind| args.limit_speed.then(|| scenario.limit_speed(&plan.params, kind, &course, history.as_ref())))
+        .map(|spec| {
+            let params = spec.vehicle(&plan.params);
+            args.limit_speed.then(|| scenario.limit_speed(&params, spec.kind, &course, history.as_ref()))
+        })
         .collect();
     if let Some(dest) = &args.csv {
         let mut columns: Vec<&str> = TRACE_COLUMNS.to_vec();
         columns.push(MODEL_COLUMN);
         let mut writer = CsvWriter::create(dest, &columns)?;
-        for (kind, run) in &runs {
+        for (name, run) in &runs {
             for s in &run.samples {
                 let mut cells: Vec<String> = trace_row(s).iter().map(f64::to_string).collect();
-                cells.push(kind.name().to_owned());
+                cells.push(name.clone().into_owned());
                 writer.cells(&cells)?;
             }
         }
@@ -189,7 +196,7 @@ pub fn run(args: &DriveArgs) -> anyhow::Result<()> {
     }
     if args.json {
         let models: Vec<Value> =
-            runs.iter().zip(&limits).map(|((kind, run), limit)| run_json(*kind, &run.result, limit.as_ref())).collect();
+            runs.iter().zip(&limits).map(|((name, run), limit)| run_json(name, &run.result, limit.as_ref())).collect();
         let out = json!({ "course": course_json(&course), "speed_kmh": yawlab::model::mps_to_kmh(plan.params.speed_mps), "models": models });
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
@@ -221,7 +228,7 @@ pub fn run(args: &DriveArgs) -> anyhow::Result<()> {
     let rows: Vec<Vec<String>> = runs
         .iter()
         .zip(&limits)
-        .map(|((kind, run), limit)| {
+        .map(|((name, run), limit)| {
             let r = &run.result;
             let verdict = if r.passed {
                 "PASS".to_owned()
@@ -234,7 +241,7 @@ pub fn run(args: &DriveArgs) -> anyhow::Result<()> {
             };
             let struck: Vec<String> = r.cones_struck.iter().map(|s| format!("{}@{:.2}s", s.cone, s.t_s)).collect();
             vec![
-                kind.name().to_owned(),
+                name.clone().into_owned(),
                 verdict,
                 if struck.is_empty() { "—".to_owned() } else { struck.join(" ") },
                 missed(&course, r),

@@ -155,8 +155,8 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let (scenario, history) = simulate_scenario(args)?;
     let plan = scenario.plan(history.as_ref())?;
     let options = args.run.options(plan.duration_s)?;
-    let kinds = plan.models.kinds();
-    let labelled = kinds.len() > 1;
+    let runs = &plan.runs;
+    let labelled = runs.len() > 1;
     let note = |kind: &str, d: &sim::Divergence| eprintln!("yawlab: note: {kind} model {d}; its output stops there");
     if let Some(dest) = &args.csv {
         // Streamed: each sample is written as the integrator produces it. Several models: a `model`
@@ -166,13 +166,14 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
             columns.push(MODEL_COLUMN);
         }
         let mut writer = CsvWriter::create(dest, &columns)?;
-        for &kind in kinds {
-            let model = Model::new(kind, &plan.params)?;
+        for run in runs {
+            let model = run.model(&plan.params)?;
+            let name = run.name();
             let mut failed = None;
             let (divergence, _) = sim::run_with(&model, &plan.input, &options, |s| {
                 let written = if labelled {
                     let mut cells: Vec<String> = trace_row(s).iter().map(f64::to_string).collect();
-                    cells.push(kind.name().to_owned());
+                    cells.push(name.clone().into_owned());
                     writer.cells(&cells)
                 } else {
                     writer.row(&trace_row(s))
@@ -189,14 +190,14 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
                 return Err(e);
             }
             if let Some(d) = &divergence {
-                note(kind.name(), d);
+                note(&name, d);
             }
         }
         return writer.finish();
     }
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let table_rows = (options.duration_s / options.output_step_s).round() as usize + 1;
-    if table_rows * kinds.len() > MAX_TABLE_ROWS {
+    if table_rows * runs.len() > MAX_TABLE_ROWS {
         anyhow::bail!(
             "--duration {} / --output-step {} is {table_rows} rows per model, more than a table for people holds \
              (at most {MAX_TABLE_ROWS}): write them with --csv FILE",
@@ -209,16 +210,17 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
         columns.push(MODEL_COLUMN);
     }
     let mut cells: Vec<Vec<String>> = Vec::new();
-    for &kind in kinds {
-        let model = Model::new(kind, &plan.params)?;
+    for run in runs {
+        let model = run.model(&plan.params)?;
         let trajectory = sim::run(&model, &plan.input, &options);
+        let name = run.name();
         if let Some(d) = &trajectory.divergence {
-            note(kind.name(), d);
+            note(&name, d);
         }
         cells.extend(trajectory.samples.iter().map(|s| {
             let mut row: Vec<String> = row(s).iter().map(|v| format!("{v:.5}")).collect();
             if labelled {
-                row.push(kind.name().to_owned());
+                row.push(name.clone().into_owned());
             }
             row
         }));

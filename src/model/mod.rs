@@ -14,7 +14,7 @@
 mod linear;
 mod nonlinear;
 pub(crate) mod params;
-mod tires;
+pub(crate) mod tires;
 
 pub use linear::LinearModel;
 pub use nonlinear::NonlinearModel;

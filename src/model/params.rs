@@ -320,6 +320,25 @@ impl VehicleParams {
     }
 }
 
+/// A tire table's error as a file error naming the file, the line and the key (`table` is where the
+/// table sits, e.g. `vehicle.front_tire` or `run.front_tire`).
+pub(crate) fn tire_table_error(e: TireTableError, text: &str, file: &str, table: &str) -> VehicleFileError {
+    let at = |key: &str| {
+        let key = format!("{table}.{key}");
+        (key_line(text, &key).unwrap_or(1), key)
+    };
+    match e {
+        TireTableError::Key { key, message } => {
+            let (line, key) = at(key);
+            VehicleFileError::Toml { file: file.to_owned(), line, column: 1, message: format!("{key}: {message}") }
+        }
+        TireTableError::File { path, reason, source } => {
+            let (line, key) = at("file");
+            VehicleFileError::TireFile { file: file.to_owned(), line, key, path, reason, source }
+        }
+    }
+}
+
 /// The file form: every key optional (the thesis sedan fills the gaps), stiffness and speed in either
 /// unit, the unit in the key. A scenario file holds one as its `[vehicle]` table.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -416,27 +435,9 @@ impl VehicleFile {
         })?;
         for (axle, table) in tables {
             let Some(table) = table else { continue };
-            let choice = table.into_choice(tir_files).map_err(|e| {
-                let at = |key: &str| {
-                    let key = format!("{prefix}{}.{key}", axle.table());
-                    (key_line(text, &key).unwrap_or(1), key)
-                };
-                match e {
-                    TireTableError::Key { key, message } => {
-                        let (line, key) = at(key);
-                        VehicleFileError::Toml {
-                            file: file.to_owned(),
-                            line,
-                            column: 1,
-                            message: format!("{key}: {message}"),
-                        }
-                    }
-                    TireTableError::File { path, reason, source } => {
-                        let (line, key) = at("file");
-                        VehicleFileError::TireFile { file: file.to_owned(), line, key, path, reason, source }
-                    }
-                }
-            })?;
+            let choice = table
+                .into_choice(tir_files)
+                .map_err(|e| tire_table_error(e, text, file, &format!("{prefix}{}", axle.table())))?;
             match axle {
                 Axle::Front => params.front_tire = choice,
                 Axle::Rear => params.rear_tire = choice,
@@ -536,12 +537,23 @@ pub(crate) fn key_line(text: &str, key: &str) -> Option<usize> {
     let document = toml::de::DeTable::parse(text).ok()?;
     let mut table = document.get_ref();
     let mut found = None;
-    for part in key.split('.') {
+    let mut parts = key.split('.').peekable();
+    while let Some(part) = parts.next() {
         let Some((name, value)) = table.iter().find(|(name, _)| name.get_ref().as_ref() == part) else {
             break;
         };
         found = Some(name.span().start);
-        let toml::de::DeValue::Table(inner) = value.get_ref() else { break };
+        let mut value = value.get_ref();
+        // An array of tables (`[[run]]`): the next part, 1-based, says which one.
+        if let toml::de::DeValue::Array(items) = value
+            && let Some(n) = parts.peek().and_then(|p| p.parse::<usize>().ok())
+        {
+            parts.next();
+            let Some(item) = n.checked_sub(1).and_then(|i| items.get(i)) else { break };
+            found = Some(item.span().start);
+            value = item.get_ref();
+        }
+        let toml::de::DeValue::Table(inner) = value else { break };
         table = inner;
     }
     found.map(|at| line_column(text, at).0)

@@ -536,6 +536,12 @@ impl TireTable {
         })
     }
 
+    /// The table for `choice`, its kind always written (a run's tire table, where no table means the
+    /// vehicle's tire, not the default one).
+    pub(crate) fn explicit(choice: &TireChoice) -> Self {
+        Self::of(choice).unwrap_or(Self { kind: Some(KindName::Radt), ..Self::default() })
+    }
+
     /// The table for `choice`; `None` for the default (the Radt tire, scaled, no lag). A `.tir` tire is
     /// written with its coefficients inline, so the file reads back without the `.tir` file.
     pub(crate) fn of(choice: &TireChoice) -> Option<Self> {

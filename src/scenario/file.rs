@@ -18,6 +18,12 @@
 //! [disturbance]
 //! aero_force_n = 0
 //!
+//! [[run]]                        # a run beside the models, on other tires (any number, in order)
+//! label = "MF 5.2"               # its name in the legend and the export's `model` column
+//! model = "nonlinear"            # linear | nonlinear (default nonlinear)
+//! front_tire = { file = "../tires/sedan-245-40r18.tir" }   # a vehicle file's tire table; none: the car's
+//! rear_tire = { file = "../tires/sedan-245-40r18.tir" }
+//!
 //! [test]                         # a standard test, for `yawlab test` and the tests tab
 //! kind = "step-steer"            # step-steer | sine-with-dwell | circle
 //! speed_kmh = 100                # the test's speed (default 100; 80 for sine-with-dwell)
@@ -30,14 +36,15 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Disturbance, InputKind, OpenSteer, Scenario, Steering, VehicleChoice};
-use crate::model::params::{VehicleFile, key_line, toml_error};
+use crate::model::params::{VehicleFile, key_line, tire_table_error, toml_error};
+use crate::model::tires::TireTable;
 use crate::model::{
-    MAX_SPEED_MPS, MIN_SPEED_MPS, NoTirFiles, ParamError, PresetError, TirFiles, VehicleFileError, VehicleParams,
-    kmh_to_mps, mps_to_kmh, preset,
+    MAX_SPEED_MPS, MIN_SPEED_MPS, ModelKind, NoTirFiles, ParamError, PresetError, TirFiles, VehicleFileError,
+    VehicleParams, kmh_to_mps, mps_to_kmh, preset,
 };
 use crate::sim::course::CourseSpec;
 use crate::sim::driver::DriverSpec;
-use crate::sim::live::ModelChoice;
+use crate::sim::live::{ModelChoice, RunSpec, TireSet};
 use crate::sim::standard::{CircleMethod, StandardTest, StandardTestKind};
 use crate::units::tidy;
 
@@ -109,6 +116,52 @@ struct ScenarioFile {
     disturbance: Option<DisturbanceFile>,
     #[serde(skip_serializing_if = "Option::is_none")]
     test: Option<TestFile>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    run: Vec<RunFile>,
+}
+
+/// `[[run]]`: a run beside the models on other tires (module docs).
+#[derive(Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RunFile {
+    label: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    model: Option<ModelKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    front_tire: Option<TireTable>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rear_tire: Option<TireTable>,
+}
+
+impl RunFile {
+    fn of(spec: &RunSpec) -> Self {
+        let tires = spec.tires.as_deref();
+        Self {
+            label: tires.map_or_else(|| spec.name().into_owned(), |t| t.label.clone()),
+            model: Some(spec.kind),
+            front_tire: tires.and_then(|t| t.front.as_ref()).map(TireTable::explicit),
+            rear_tire: tires.and_then(|t| t.rear.as_ref()).map(TireTable::explicit),
+        }
+    }
+
+    /// The run, its `.tir` files read through `tir_files`; `n` is its 1-based place among the `[[run]]`s.
+    fn into_spec(
+        self,
+        text: &str,
+        file: &str,
+        n: usize,
+        tir_files: &mut dyn TirFiles,
+    ) -> Result<RunSpec, ScenarioError> {
+        let table = format!("run.{n}");
+        let mut choice = |t: Option<TireTable>, axle: &str| {
+            t.map(|t| t.into_choice(tir_files))
+                .transpose()
+                .map_err(|e| ScenarioError::Vehicle(tire_table_error(e, text, file, &format!("{table}.{axle}"))))
+        };
+        let front = choice(self.front_tire, "front_tire")?;
+        let rear = choice(self.rear_tire, "rear_tire")?;
+        Ok(RunSpec::on(self.model.unwrap_or(ModelKind::Nonlinear), TireSet { label: self.label, front, rear }))
+    }
 }
 
 /// `[test]`: a standard test and its options, km/h for the speed.
@@ -270,12 +323,19 @@ impl Scenario {
             (None, None) if raw.course.is_some() => Steering::Driver(DriverSpec::default()),
             (None, None) => Scenario::default().steering,
         };
+        let extra_runs = raw
+            .run
+            .into_iter()
+            .enumerate()
+            .map(|(i, r)| r.into_spec(text, file, i + 1, tir_files))
+            .collect::<Result<Vec<_>, _>>()?;
         let d = raw.disturbance.unwrap_or_default();
         let scenario = Self {
             title: raw.title,
             vehicle,
             speed_mps,
             models: raw.models.unwrap_or(ModelChoice::Both),
+            extra_runs,
             course: raw.course,
             steering,
             disturbance: Disturbance {
@@ -288,11 +348,13 @@ impl Scenario {
             test: raw.test.as_ref().map(TestFile::test),
         };
         scenario.validate().map_err(|e| file_error(text, file, &e))?;
-        // The speed is checked with the car (a preset's own speed, or the file's).
-        scenario.vehicle().map_err(|e| match e {
+        // The speed is checked with the car (a preset's own speed, or the file's), and the extra runs' tires
+        // with it.
+        let params = scenario.vehicle().map_err(|e| match e {
             ScenarioError::Param(p) => file_error(text, file, &p),
             other => other,
         })?;
+        scenario.check_extra_runs(&params).map_err(|e| file_error(text, file, &e))?;
         Ok(scenario)
     }
 
@@ -327,6 +389,7 @@ impl Scenario {
             driver,
             disturbance,
             test: self.test.as_ref().map(TestFile::of),
+            run: self.extra_runs.iter().map(RunFile::of).collect(),
         };
         // Plain numbers, strings and tables: serialising cannot fail.
         toml::to_string(&file).unwrap_or_default()

@@ -21,7 +21,7 @@ use crate::model::{ParamError, VehicleParams, kmh_to_mps, preset};
 use crate::sim::course::{BodyBox, Course, CourseSpec, SlalomSpec};
 use crate::sim::drive::{DriveRun, LimitSpeed, drive, search_limit_speed};
 use crate::sim::driver::{ClosedLoop, DriverSpec};
-use crate::sim::live::ModelChoice;
+use crate::sim::live::{ModelChoice, RunSpec};
 use crate::sim::standard::StandardTest;
 use crate::sim::{InputComponent, InputSpec, Method, SteerHistory, SteerProfile, SteerShape, Tolerances, slalom_steer};
 
@@ -176,8 +176,11 @@ pub struct Scenario {
     pub vehicle: VehicleChoice,
     /// Forward speed, m/s; none: the vehicle's own.
     pub speed_mps: Option<f64>,
-    /// Which models run.
+    /// Which models run on the vehicle's own tires.
     pub models: ModelChoice,
+    /// Further runs beside those of [`Self::models`], each a model on other tires (`[[run]]` in the file):
+    /// "the Radt car and the same car on an MF 5.2 tire from this file", side by side. None by default.
+    pub extra_runs: Vec<RunSpec>,
     /// The course, if the run has one (its cones stand in the world).
     pub course: Option<CourseSpec>,
     /// Who steers.
@@ -195,6 +198,22 @@ pub struct Scenario {
     pub test: Option<StandardTest>,
 }
 
+/// The most runs a scenario adds beside its models (`[[run]]`): with both models, eight cars in all.
+pub const MAX_EXTRA_RUNS: usize = 6;
+
+/// The longest name of a run, characters.
+pub const MAX_LABEL_CHARS: usize = 40;
+
+/// A run's name fits a legend and a CSV cell: 1 to [`MAX_LABEL_CHARS`] characters, no comma, quote or
+/// control character.
+#[must_use]
+pub fn label_ok(label: &str) -> bool {
+    let n = label.chars().count();
+    (1..=MAX_LABEL_CHARS).contains(&n)
+        && !label.trim().is_empty()
+        && !label.chars().any(|c| c == ',' || c == '"' || c.is_control())
+}
+
 /// The default overall steering ratio, handwheel per road-wheel angle: 16:1, a typical passenger car's.
 pub const DEFAULT_STEERING_RATIO: f64 = 16.0;
 
@@ -206,6 +225,7 @@ impl Default for Scenario {
             vehicle: VehicleChoice::default(),
             speed_mps: None,
             models: ModelChoice::Both,
+            extra_runs: Vec::new(),
             course: None,
             steering: Steering::Open(OpenSteer::thesis(InputKind::RampStep)),
             disturbance: Disturbance::default(),
@@ -221,8 +241,10 @@ impl Default for Scenario {
 pub struct Plan {
     /// The vehicle, at the scenario's speed, validated.
     pub params: VehicleParams,
-    /// Which models run.
+    /// Which models run on the vehicle's own tires.
     pub models: ModelChoice,
+    /// Every run, in order: those of [`Self::models`], then the scenario's extra runs.
+    pub runs: Vec<RunSpec>,
     /// The course built for this car, if any.
     pub course: Option<Arc<Course>>,
     /// Everything acting on the car (open-loop components, disturbances, the driver).
@@ -251,6 +273,7 @@ pub const SHIPPED: &[(&str, &str)] = &[
     ("iso7401-step-steer-100kmh", include_str!("../../assets/scenarios/iso7401-step-steer-100kmh.toml")),
     ("fmvss126-sine-with-dwell-80kmh", include_str!("../../assets/scenarios/fmvss126-sine-with-dwell-80kmh.toml")),
     ("iso4138-circle-100m", include_str!("../../assets/scenarios/iso4138-circle-100m.toml")),
+    ("three-tires-ramp-step-100kmh", include_str!("../../assets/scenarios/three-tires-ramp-step-100kmh.toml")),
 ];
 
 /// A shipped scenario by name (e.g. `iso3888-2-50kmh`).
@@ -293,6 +316,23 @@ impl Scenario {
         }
     }
 
+    /// Each extra run's vehicle (`params` on the run's tires) validated; the error names the run's table,
+    /// e.g. `run.1.front_tire.relaxation_length_m`.
+    pub fn check_extra_runs(&self, params: &VehicleParams) -> Result<(), ParamError> {
+        for (i, run) in self.extra_runs.iter().enumerate() {
+            run.vehicle(params).validate().map_err(|e| e.in_table(&format!("run.{}", i + 1)))?;
+        }
+        Ok(())
+    }
+
+    /// Every run, in order: the models on the vehicle's own tires, then the extra runs.
+    #[must_use]
+    pub fn runs(&self) -> Vec<RunSpec> {
+        let mut runs = self.models.runs();
+        runs.extend(self.extra_runs.iter().cloned());
+        runs
+    }
+
     /// The vehicle, at the scenario's speed if it sets one, validated.
     pub fn vehicle(&self) -> Result<VehicleParams, ScenarioError> {
         let mut params = match &self.vehicle {
@@ -325,6 +365,19 @@ impl Scenario {
         }
         if let Some(test) = &self.test {
             test.validate().map_err(|e| e.in_table("test"))?;
+        }
+        #[allow(clippy::cast_precision_loss)]
+        let runs = self.extra_runs.len() as f64;
+        check("run", runs, self.extra_runs.len() <= MAX_EXTRA_RUNS, "at most 6 [[run]] tables")?;
+        for (i, run) in self.extra_runs.iter().enumerate() {
+            let label = run.tires.as_ref().map_or("", |t| t.label.as_str());
+            if !label_ok(label) {
+                return Err(ParamError {
+                    field: format!("run.{}.label", i + 1).into(),
+                    value: f64::NAN,
+                    allowed: format!("\"{label}\" is not a run's name: 1 to {MAX_LABEL_CHARS} characters, no comma, quote or line break").into(),
+                });
+            }
         }
         let d = &self.disturbance;
         check("disturbance.aero_force_n", d.aero_force_n, d.aero_force_n.abs() <= 1e6, "[-1e6, 1e6] N")?;
@@ -426,6 +479,7 @@ impl Scenario {
     pub fn plan(&self, history: Option<&Arc<SteerHistory>>) -> Result<Plan, ScenarioError> {
         self.validate().map_err(ScenarioError::Param)?;
         let params = self.vehicle()?;
+        self.check_extra_runs(&params).map_err(ScenarioError::Param)?;
         let course = self.build_course(&params).map_err(ScenarioError::Param)?;
         let input = self.input_for(&params, course.as_ref(), history).map_err(ScenarioError::Param)?;
         let duration_s = self.duration_s.unwrap_or_else(|| {
@@ -434,6 +488,7 @@ impl Scenario {
         Ok(Plan {
             params,
             models: self.models,
+            runs: self.runs(),
             course: course.map(Arc::new),
             input,
             duration_s,

@@ -13,7 +13,7 @@ use std::sync::Arc;
 use super::course::{BodyBox, Course, CourseJudge, CourseResult};
 use super::motion::{Motion, MotionTracker};
 use super::{Divergence, InputSpec, Sample, Simulation};
-use crate::model::{Model, ModelKind, ParamError, VehicleParams};
+use crate::model::{Model, ModelKind, ParamError, TireChoice, VehicleParams};
 
 /// The live step, s: 1 ms.
 pub const LIVE_DT_S: f64 = 1e-3;
@@ -60,28 +60,93 @@ impl ModelChoice {
     }
 }
 
-/// One run of the live simulation: which model. Runs are a collection, each with its own id (its
-/// position in [`LiveStatus::runs`] and [`Batch::runs`]); a further kind of run is a new field here and a
-/// new entry where runs are made ([`ModelChoice::runs`]), not new code in every layer.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// One run of the live simulation: which model, on which tires. Runs are a collection, each with its own
+/// id (its position in [`LiveStatus::runs`] and [`Batch::runs`]): the models a [`ModelChoice`] makes, on
+/// the vehicle's own tires, and any number of runs beside them on other tires ("linear, Radt, MF 5.2 from
+/// this file"). A further run is a new entry in that list, not new code in every layer.
+#[derive(Clone, Debug, PartialEq)]
 pub struct RunSpec {
     /// The equations of motion.
     pub kind: ModelKind,
+    /// Tires this run puts on the car in place of the vehicle's; `None`: the vehicle's own.
+    pub tires: Option<Arc<TireSet>>,
+}
+
+/// The tires a run puts on the car, per axle; an axle left `None` keeps the vehicle's tire. (The linear
+/// model reads a tire choice only for its relaxation length: its force is the vehicle's stiffness.)
+#[derive(Clone, Debug, PartialEq)]
+pub struct TireSet {
+    /// A name for people, e.g. `MF 5.2 245/40 R18`; also the export's run name, after the model's.
+    pub label: String,
+    /// The front axle's tire, or `None` for the vehicle's.
+    pub front: Option<TireChoice>,
+    /// The rear axle's tire, or `None` for the vehicle's.
+    pub rear: Option<TireChoice>,
 }
 
 impl RunSpec {
-    /// A short lower-case name, e.g. `nonlinear` (the export's `model` column).
+    /// The run of model `kind` on the vehicle's own tires.
     #[must_use]
-    pub fn name(&self) -> &'static str {
-        self.kind.name()
+    pub fn own(kind: ModelKind) -> Self {
+        Self { kind, tires: None }
+    }
+
+    /// The run of model `kind` on `tires`.
+    #[must_use]
+    pub fn on(kind: ModelKind, tires: TireSet) -> Self {
+        Self { kind, tires: Some(Arc::new(tires)) }
+    }
+
+    /// A short name: the model's (`linear`, `nonlinear`) on the vehicle's tires, else the
+    /// model's and the tire set's label, e.g. `nonlinear:MF 5.2` (the export's `model` column).
+    #[must_use]
+    pub fn name(&self) -> std::borrow::Cow<'static, str> {
+        match &self.tires {
+            None => self.kind.name().into(),
+            Some(t) => format!("{}:{}", self.kind.name(), t.label).into(),
+        }
+    }
+
+    /// The vehicle this run simulates: `params` with this run's tires on the axles it sets.
+    #[must_use]
+    pub fn vehicle(&self, params: &VehicleParams) -> VehicleParams {
+        let mut params = params.clone();
+        if let Some(t) = &self.tires {
+            if let Some(front) = &t.front {
+                params.front_tire = front.clone();
+            }
+            if let Some(rear) = &t.rear {
+                params.rear_tire = rear.clone();
+            }
+        }
+        params
+    }
+
+    /// The model this run steps for vehicle `params`, validated with this run's tires.
+    ///
+    /// # Errors
+    /// The vehicle with these tires does not validate.
+    pub fn model(&self, params: &VehicleParams) -> Result<Model, ParamError> {
+        if self.tires.is_none() {
+            return Model::new(self.kind, params);
+        }
+        let params = self.vehicle(params);
+        params.validate()?;
+        Model::new(self.kind, &params)
     }
 }
 
 impl ModelChoice {
-    /// The runs this choice makes, in a fixed order (linear first).
+    /// The runs this choice makes, on the vehicle's own tires, in a fixed order (linear first).
     #[must_use]
     pub fn runs(self) -> Vec<RunSpec> {
-        self.kinds().iter().map(|&kind| RunSpec { kind }).collect()
+        self.kinds().iter().map(|&kind| RunSpec::own(kind)).collect()
+    }
+}
+
+impl From<ModelChoice> for Vec<RunSpec> {
+    fn from(choice: ModelChoice) -> Self {
+        choice.runs()
     }
 }
 
@@ -94,8 +159,8 @@ pub enum Command {
     SetInput(InputSpec),
     /// A course to judge the runs on (or none). Restarts from rest.
     SetCourse(Option<Arc<Course>>),
-    /// Which models run. Restarts from rest.
-    SetModels(ModelChoice),
+    /// Which runs there are (models and tires), in order. Restarts from rest.
+    SetRuns(Vec<RunSpec>),
     /// Simulated seconds per wall second, clamped to [`TIME_SCALE_RANGE`].
     SetTimeScale(f64),
     /// Pause or run.
@@ -140,10 +205,10 @@ pub struct LiveStatus {
 }
 
 impl LiveStatus {
-    /// The state of the run of model `kind`, if it runs.
+    /// The state of the run of model `kind` on the vehicle's own tires, if it runs.
     #[must_use]
     pub fn run(&self, kind: ModelKind) -> Option<&RunState> {
-        self.runs.iter().find(|r| r.spec.kind == kind)
+        self.runs.iter().find(|r| r.spec == RunSpec::own(kind))
     }
 }
 
@@ -151,7 +216,7 @@ impl LiveStatus {
 /// after them.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Batch {
-    /// Increases on every restart (reset, model choice, course): samples of an older generation are stale.
+    /// Increases on every restart (reset, the runs, course): samples of an older generation are stale.
     pub generation: u64,
     /// New samples of each run, in time order.
     pub runs: Vec<Vec<Sample>>,
@@ -160,13 +225,13 @@ pub struct Batch {
 }
 
 impl Batch {
-    /// The new samples of the run of model `kind` (empty if it does not run).
+    /// The new samples of the run of model `kind` on the vehicle's own tires (empty if it does not run).
     #[must_use]
     pub fn samples(&self, kind: ModelKind) -> &[Sample] {
         self.status
             .runs
             .iter()
-            .position(|r| r.spec.kind == kind)
+            .position(|r| r.spec == RunSpec::own(kind))
             .and_then(|i| self.runs.get(i))
             .map_or(&[], Vec::as_slice)
     }
@@ -215,7 +280,7 @@ pub struct LiveRun {
     params: VehicleParams,
     input: InputSpec,
     course: Option<Arc<Course>>,
-    choice: ModelChoice,
+    runs: Vec<RunSpec>,
     cars: Vec<LiveCar>,
     time_scale: f64,
     paused: bool,
@@ -233,14 +298,16 @@ pub struct LiveRun {
 }
 
 impl LiveRun {
-    /// A run at rest, real time, not paused, with no course.
-    pub fn new(params: VehicleParams, input: InputSpec, choice: ModelChoice) -> Result<Self, ParamError> {
-        let cars = Self::build(&params, &input, None, choice)?;
+    /// A run at rest, real time, not paused, with no course: `runs` side by side on the same input (a
+    /// [`ModelChoice`] is a list of runs on the vehicle's own tires).
+    pub fn new(params: VehicleParams, input: InputSpec, runs: impl Into<Vec<RunSpec>>) -> Result<Self, ParamError> {
+        let runs = runs.into();
+        let cars = Self::build(&params, &input, None, &runs)?;
         let mut run = Self {
             params,
             input,
             course: None,
-            choice,
+            runs,
             cars,
             time_scale: 1.0,
             paused: false,
@@ -262,15 +329,13 @@ impl LiveRun {
         params: &VehicleParams,
         input: &InputSpec,
         course: Option<&Arc<Course>>,
-        choice: ModelChoice,
+        runs: &[RunSpec],
     ) -> Result<Vec<LiveCar>, ParamError> {
-        choice
-            .runs()
-            .into_iter()
+        runs.iter()
             .map(|spec| {
                 Ok(LiveCar {
-                    spec,
-                    sim: Simulation::new(Model::new(spec.kind, params)?, input.clone()),
+                    spec: spec.clone(),
+                    sim: Simulation::new(spec.model(params)?, input.clone()),
                     motion: MotionTracker::default(),
                     judge: course.map(|c| CourseJudge::new(Arc::clone(c), BodyBox::of(params))),
                 })
@@ -282,8 +347,7 @@ impl LiveRun {
     pub fn apply(&mut self, command: Command) -> Result<(), ParamError> {
         match command {
             Command::SetVehicle(params) => {
-                let models: Vec<Model> =
-                    self.cars.iter().map(|c| Model::new(c.spec.kind, &params)).collect::<Result<_, _>>()?;
+                let models: Vec<Model> = self.cars.iter().map(|c| c.spec.model(&params)).collect::<Result<_, _>>()?;
                 for (car, model) in self.cars.iter_mut().zip(models) {
                     car.sim.set_model(model);
                 }
@@ -300,9 +364,9 @@ impl LiveRun {
                 self.reset_cars();
                 self.restart();
             }
-            Command::SetModels(choice) => {
-                self.cars = Self::build(&self.params, &self.input, self.course.as_ref(), choice)?;
-                self.choice = choice;
+            Command::SetRuns(runs) => {
+                self.cars = Self::build(&self.params, &self.input, self.course.as_ref(), &runs)?;
+                self.runs = runs;
                 self.restart();
             }
             Command::SetTimeScale(scale) => {
@@ -335,7 +399,7 @@ impl LiveRun {
     /// # Errors
     /// If the configuration no longer builds (it built before, so this means a bug).
     pub fn restarted(&self) -> Result<Self, ParamError> {
-        let mut fresh = Self::new(self.params.clone(), self.input.clone(), self.choice)?;
+        let mut fresh = Self::new(self.params.clone(), self.input.clone(), self.runs.clone())?;
         if self.course.is_some() {
             fresh.apply(Command::SetCourse(self.course.clone()))?;
         }
@@ -446,7 +510,7 @@ impl LiveRun {
                 .cars
                 .iter()
                 .map(|c| RunState {
-                    spec: c.spec,
+                    spec: c.spec.clone(),
                     divergence: c.sim.divergence(),
                     motion: c.motion.motion(),
                     course: c.judge.as_ref().map(CourseJudge::result),
@@ -474,10 +538,10 @@ impl LiveRun {
         self.course.as_ref()
     }
 
-    /// Which models run.
+    /// The runs, in order.
     #[must_use]
-    pub fn choice(&self) -> ModelChoice {
-        self.choice
+    pub fn runs(&self) -> &[RunSpec] {
+        &self.runs
     }
 
     /// The generation (increases on every restart).

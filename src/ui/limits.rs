@@ -1,14 +1,15 @@
-//! The limit speed of each model on the course, for the result strip: the core's search
+//! The limit speed of each run (model and tires) on the course, for the result strip: the core's search
 //! ([`LimitSearch`]) run a few speeds per frame, so a slider never stalls a frame and the browser (which
 //! has no threads) does it the same way; no clock is read, so the same frames give the same numbers.
 //! While a new search runs, the last finished value is shown greyed.
 
 use std::sync::Arc;
 
-use crate::model::{ModelKind, VehicleParams};
+use crate::model::VehicleParams;
 use crate::scenario::Scenario;
 use crate::sim::course::Course;
 use crate::sim::drive::{LimitSearch, LimitSpeed};
+use crate::sim::live::RunSpec;
 
 /// Runs of one speed each that a frame may spend on the searches: about 2–5 ms of a 61 m course on this
 /// machine's CPU in a release build.
@@ -24,17 +25,17 @@ struct Key {
 
 #[derive(Clone, Debug)]
 struct Job {
-    kind: ModelKind,
+    spec: RunSpec,
     search: LimitSearch,
     /// The last finished result, shown (greyed) while a new one runs.
     shown: Option<LimitSpeed>,
 }
 
-/// One model's limit speed as the strip shows it.
+/// One run's limit speed as the strip shows it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LimitRow {
-    /// Which model.
-    pub kind: ModelKind,
+    /// Which run (model and tires).
+    pub spec: RunSpec,
     /// The newest finished result, if any.
     pub result: Option<LimitSpeed>,
     /// True while a newer search runs (the result is for older settings).
@@ -64,16 +65,16 @@ impl LimitSpeeds {
             course: Arc::clone(course),
         };
         if self.key.as_ref() != Some(&key) {
-            let kinds = scenario.models.kinds();
             let old = std::mem::take(&mut self.jobs);
-            self.jobs = kinds
-                .iter()
-                .map(|&kind| {
+            self.jobs = scenario
+                .runs()
+                .into_iter()
+                .map(|spec| {
                     let shown = old
                         .iter()
-                        .find(|j| j.kind == kind)
+                        .find(|j| j.spec == spec)
                         .and_then(|j| if j.search.is_done() { Some(j.search.result()) } else { j.shown.clone() });
-                    Job { kind, search: LimitSearch::default(), shown }
+                    Job { spec, search: LimitSearch::default(), shown }
                 })
                 .collect();
             self.key = Some(key);
@@ -85,7 +86,8 @@ impl LimitSpeeds {
                 break;
             };
             if let Some(kmh) = job.search.next_speed() {
-                let passed = key.scenario.passes_at(&key.params, job.kind, &key.course, None, kmh);
+                let passed =
+                    key.scenario.passes_at(&job.spec.vehicle(&key.params), job.spec.kind, &key.course, None, kmh);
                 job.search.record(kmh, passed);
             }
         }
@@ -110,7 +112,7 @@ impl LimitSpeeds {
             .map(|j| {
                 let done = j.search.is_done();
                 LimitRow {
-                    kind: j.kind,
+                    spec: j.spec.clone(),
                     result: if done { Some(j.search.result()) } else { j.shown.clone() },
                     stale: !done,
                     runs: j.search.runs(),

@@ -10,7 +10,7 @@ use crate::sim::live::RunState;
 use crate::sim::motion::Motion;
 
 use super::limits::LimitRow;
-use super::view::{model_colour32, model_label};
+use super::view::RunLook;
 
 /// Green for a pass, red for a fail.
 pub const PASS_GREEN: Color32 = Color32::from_rgb(0, 120, 40);
@@ -64,13 +64,13 @@ pub fn verdict_text(run: &RunState, course: &Course) -> Option<(String, Option<b
     })
 }
 
-/// The strip: a row per run.
-pub fn results_ui(ui: &mut Ui, runs: &[RunState], course: Option<&Course>, limits: &[LimitRow]) {
-    for run in runs {
+/// The strip: a row per run (`looks` in the same order as `runs`).
+pub fn results_ui(ui: &mut Ui, runs: &[RunState], looks: &[RunLook], course: Option<&Course>, limits: &[LimitRow]) {
+    for (run, look) in runs.iter().zip(looks) {
         ui.horizontal_wrapped(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-            ui.painter().rect_filled(rect, 2.0, model_colour32(run.spec.kind));
-            ui.label(RichText::new(model_label(run.spec.kind)).strong());
+            ui.painter().rect_filled(rect, 2.0, look.colour32());
+            ui.label(RichText::new(&look.label).strong());
             let motion = run.motion;
             let colour = match motion {
                 Motion::Spun | Motion::Diverged => FAIL_RED,
@@ -91,7 +91,7 @@ pub fn results_ui(ui: &mut Ui, runs: &[RunState], course: Option<&Course>, limit
                      side), reaches the end, and neither spins nor diverges.",
                 );
             }
-            if let Some(row) = limits.iter().find(|r| r.kind == run.spec.kind) {
+            if let Some(row) = limits.iter().find(|r| r.spec == run.spec) {
                 ui.separator();
                 limit_ui(ui, row);
             }

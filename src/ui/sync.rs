@@ -74,8 +74,8 @@ pub fn commands(
     if course_changed {
         commands.push(Command::SetCourse(prepared.course.clone()));
     }
-    if now.scenario.models != before.scenario.models {
-        commands.push(Command::SetModels(now.scenario.models));
+    if now.scenario.models != before.scenario.models || now.scenario.extra_runs != before.scenario.extra_runs {
+        commands.push(Command::SetRuns(now.scenario.runs()));
     }
     if (now.time_scale - before.time_scale).abs() > f64::EPSILON {
         commands.push(Command::SetTimeScale(now.time_scale));
@@ -85,8 +85,8 @@ pub fn commands(
     }
     let changed = !commands.is_empty();
     let run_changed = commands.iter().any(|c| !matches!(c, Command::SetTimeScale(_) | Command::SetPaused(_)));
-    // SetCourse and SetModels restart by themselves.
-    let restarted = commands.iter().any(|c| matches!(c, Command::SetCourse(_) | Command::SetModels(_)));
+    // SetCourse and SetRuns restart by themselves.
+    let restarted = commands.iter().any(|c| matches!(c, Command::SetCourse(_) | Command::SetRuns(_)));
     if !restarted
         && (restart
             || other_manoeuvre(&now.scenario, &before.scenario)
@@ -149,7 +149,7 @@ mod tests {
         let mut linear = s.clone();
         linear.scenario.models = ModelChoice::Linear;
         let c = commands(&sent(&s), &linear, &prepared(&linear), false, false);
-        assert_eq!(c, vec![Command::SetModels(ModelChoice::Linear)]);
+        assert_eq!(c, vec![Command::SetRuns(ModelChoice::Linear.runs())]);
         let mut paused = s.clone();
         paused.paused = true;
         let c = commands(&sent(&s), &paused, &prepared(&paused), false, true);

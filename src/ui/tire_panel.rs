@@ -18,6 +18,7 @@ use egui_plot::{HLine, Legend, Line, LineStyle, MarkerShape, Plot, PlotBounds, P
 
 use crate::model::{Axle, DEG_PER_RAD, ParamError, VehicleParams};
 use crate::sim::Sample;
+use crate::sim::live::RunSpec;
 use crate::tire::{AnyTire, Normalisation, TireModel, TirePoint};
 
 /// The slip angles the curves are drawn to, degrees (either side of zero).
@@ -137,12 +138,24 @@ impl AxleCurve {
 /// One run's newest sample, as the panel shows it.
 #[derive(Clone, Copy, Debug)]
 pub struct RunPoint<'a> {
+    /// Which of the panel's curve sets ([`CurveSet`]) the run's tires are: 0 the vehicle's.
+    pub curves: usize,
     /// The run's name for people, e.g. `non-linear`.
     pub label: &'a str,
     /// The run's colour.
     pub colour: Color32,
     /// Its newest sample.
     pub sample: &'a Sample,
+}
+
+/// One set of tire curves the panel draws: the vehicle's own (the first, in the axles' colours), or a run's
+/// on other tires (dashed, in the run's colour), so a run's points sit on its own curves.
+#[derive(Clone, Copy, Debug)]
+pub struct CurveSet<'a> {
+    /// The curves.
+    pub curves: &'a TireCurves,
+    /// `None` for the vehicle's tires; else the run's name and colour.
+    pub run: Option<(&'a str, Color32)>,
 }
 
 /// Which view the panel shows.
@@ -206,14 +219,18 @@ fn axle_colour(axle: Axle) -> Color32 {
     }
 }
 
-/// The tire panel (module docs). `fitted` are the test points of a loaded fit, in SAE signs.
+/// The tire panel (module docs): `sets[0]` the vehicle's curves, further sets those of runs on other tires
+/// (each run names its set); `fitted` are the test points of a loaded fit, in SAE signs.
 pub fn tire_panel_ui(
     ui: &mut Ui,
     state: &mut TirePanelState,
-    curves: &TireCurves,
+    sets: &[CurveSet<'_>],
     runs: &[RunPoint<'_>],
     fitted: Option<&[TirePoint]>,
 ) -> TirePanelShown {
+    let Some(vehicle) = sets.first() else { return TirePanelShown::default() };
+    let curves = vehicle.curves;
+    let set_of = |run: &RunPoint<'_>| sets.get(run.curves).unwrap_or(vehicle).curves;
     ui.horizontal(|ui| {
         ui.selectable_value(&mut state.view, TireView::Force, "force")
             .on_hover_text("−Fy of one tire against its slip angle, at the axle's static load.");
@@ -233,11 +250,12 @@ pub fn tire_panel_ui(
     });
     let mut shown = TirePanelShown::default();
     for run in runs {
-        let points = curves.axles.each_ref().map(|a| match state.view {
+        let own = set_of(run);
+        let points = own.axles.each_ref().map(|a| match state.view {
             TireView::Force => Some(a.operating_point(run.sample)),
             TireView::Normalised => a.normalised_point(run.sample),
         });
-        let utilisation = curves.axles.each_ref().map(|a| a.utilisation(run.sample));
+        let utilisation = own.axles.each_ref().map(|a| a.utilisation(run.sample));
         shown.runs.push(ShownRun { label: run.label.to_owned(), points, utilisation });
     }
     // The read-out that says which axle is nearer its limit (not for a run beyond both, such as the linear
@@ -292,13 +310,29 @@ pub fn tire_panel_ui(
                             .allow_boxed_zoom(false)
                             .show(ui, |plot_ui| {
                                 let curve = axle.curve(max);
-                                let top =
-                                    axle.limit_n.unwrap_or_else(|| curve.iter().fold(0.0, |m, p| m.max(p[1].abs())));
+                                let top_of = |a: &AxleCurve, curve: &[[f64; 2]]| {
+                                    a.limit_n.unwrap_or_else(|| curve.iter().fold(0.0, |m, p| m.max(p[1].abs())))
+                                };
+                                let others: Vec<(&CurveSet<'_>, Vec<[f64; 2]>)> =
+                                    sets[1..].iter().map(|set| (set, set.curves.axles[i].curve(max))).collect();
+                                let top = others
+                                    .iter()
+                                    .map(|(set, c)| top_of(&set.curves.axles[i], c))
+                                    .fold(top_of(axle, &curve), f64::max);
                                 let bounds = PlotBounds::from_min_max([-max, -1.3 * top], [max, 1.3 * top]);
                                 plot_ui.set_plot_bounds(bounds);
                                 plot_ui.hline(HLine::new("", 0.0).color(Color32::from_gray(150)).allow_hover(false));
                                 plot_ui.vline(VLine::new("", 0.0).color(Color32::from_gray(150)).allow_hover(false));
                                 plot_ui.line(Line::new("tire", curve).color(axle_colour(axle.axle)).width(2.0));
+                                for (set, other) in others {
+                                    let Some((label, colour)) = set.run else { continue };
+                                    plot_ui.line(
+                                        Line::new(format!("{label}'s tire"), other)
+                                            .color(colour)
+                                            .width(1.5)
+                                            .style(LineStyle::Dashed { length: 8.0 }),
+                                    );
+                                }
                                 let limit_y = axle.limit_n.map(|l| l * 1.15).unwrap_or(f64::INFINITY);
                                 let tangent = |slope: f64| -> PlotPoints<'static> {
                                     // Clipped to the plot's height, so a stiff line does not stretch it.
@@ -380,29 +414,44 @@ pub fn tire_panel_ui(
                 .show(ui, |plot_ui| {
                     plot_ui.set_plot_bounds(bounds);
                     plot_ui.hline(HLine::new("", 0.0).color(Color32::from_gray(150)).allow_hover(false));
-                    for axle in &curves.axles {
-                        // As far as the plot reaches: ᾱ = reach at tan α = reach·μ/(Cc·180/π).
-                        let to_deg = axle.normalisation.map_or(max, |n| {
-                            let k = n.cornering_coefficient_per_deg / n.friction_coefficient * DEG_PER_RAD;
-                            (reach / k).atan().to_degrees().clamp(max, 89.0)
-                        });
-                        let curve = axle.normalised_curve(to_deg);
-                        if curve.is_empty() {
-                            continue;
-                        }
-                        plot_ui.line(
-                            Line::new(format!("{} tire ({})", axle.axle.name(), axle.description), curve)
-                                .color(axle_colour(axle.axle))
-                                .width(2.0),
-                        );
-                        if let (Some(peak), Some(n)) = (axle.peak_slip_deg(), axle.normalisation) {
-                            let x = n.slip(peak / DEG_PER_RAD);
-                            for x in [x, -x] {
-                                plot_ui.vline(
-                                    VLine::new(format!("{} peak", axle.axle.name()), x)
-                                        .color(axle_colour(axle.axle).gamma_multiply(0.5))
-                                        .style(LineStyle::Dashed { length: 4.0 }),
-                                );
+                    for (k, set) in sets.iter().enumerate() {
+                        for axle in &set.curves.axles {
+                            let (name, colour, style) = match set.run {
+                                None => (
+                                    format!("{} tire ({})", axle.axle.name(), axle.description),
+                                    axle_colour(axle.axle),
+                                    LineStyle::Solid,
+                                ),
+                                Some((label, colour)) => (
+                                    format!("{label}'s {} tire", axle.axle.name()),
+                                    colour,
+                                    LineStyle::Dashed { length: 8.0 },
+                                ),
+                            };
+                            // As far as the plot reaches: ᾱ = reach at tan α = reach·μ/(Cc·180/π).
+                            let to_deg = axle.normalisation.map_or(max, |n| {
+                                let k = n.cornering_coefficient_per_deg / n.friction_coefficient * DEG_PER_RAD;
+                                (reach / k).atan().to_degrees().clamp(max, 89.0)
+                            });
+                            let curve = axle.normalised_curve(to_deg);
+                            if curve.is_empty() {
+                                continue;
+                            }
+                            plot_ui.line(
+                                Line::new(name, curve).color(colour).width(if k == 0 { 2.0 } else { 1.5 }).style(style),
+                            );
+                            if k > 0 {
+                                continue;
+                            }
+                            if let (Some(peak), Some(n)) = (axle.peak_slip_deg(), axle.normalisation) {
+                                let x = n.slip(peak / DEG_PER_RAD);
+                                for x in [x, -x] {
+                                    plot_ui.vline(
+                                        VLine::new(format!("{} peak", axle.axle.name()), x)
+                                            .color(axle_colour(axle.axle).gamma_multiply(0.5))
+                                            .style(LineStyle::Dashed { length: 4.0 }),
+                                    );
+                                }
                             }
                         }
                     }
@@ -423,7 +472,7 @@ pub fn tire_panel_ui(
                         );
                     }
                     for (run, drawn) in runs.iter().zip(&shown.runs) {
-                        for (axle, p) in curves.axles.iter().zip(&drawn.points) {
+                        for (axle, p) in set_of(run).axles.iter().zip(&drawn.points) {
                             if let Some(p) = p {
                                 let name = format!("{} {}", run.label, axle.axle.name());
                                 operating_point(plot_ui, run, *p, marker(axle.axle), &bounds, name);
@@ -461,31 +510,59 @@ fn nearest_load_points(points: &[TirePoint], fz_n: f64) -> Vec<TirePoint> {
     points.iter().copied().filter(|p| (p.fz_n - nearest).abs() <= 0.02 * nearest + 1.0).collect()
 }
 
-/// The "tires" tab: the panel's choices, the curves of the car on the sliders (rebuilt when it changes,
-/// not per frame), and what the last frame showed.
+/// The "tires" tab: the panel's choices, the curves of the car on the sliders and of each run on other
+/// tires (rebuilt when the car or the runs change, not per frame), and what the last frame showed.
 #[derive(Debug, Default)]
 pub struct TiresTab {
     /// The view and slip range chosen.
     pub state: TirePanelState,
-    /// The vehicle the curves are of, and its curves (or why it has none).
-    curves: Option<(VehicleParams, Result<TireCurves, String>)>,
+    /// What the curves are of (the car, and each run's tires), and the curves (or why there are none):
+    /// the vehicle's first, then one per run on other tires.
+    curves: Option<(VehicleParams, Vec<RunSpec>, Vec<Result<TireCurves, String>>)>,
+    /// Test points of a loaded fit (SAE signs), drawn on the curves.
+    pub fitted: Option<Vec<TirePoint>>,
     /// What the last frame of the tab showed.
     pub shown: TirePanelShown,
 }
 
+/// One run as the tab is given it: which run, and its point as the panel draws it (its `curves` index is
+/// the tab's to set).
+pub type TabRun<'a> = (&'a RunSpec, RunPoint<'a>);
+
 impl TiresTab {
     /// Draws the tab for `params` with each run's newest sample.
-    pub fn ui(&mut self, ui: &mut Ui, params: &VehicleParams, runs: &[RunPoint<'_>]) {
-        if self.curves.as_ref().is_none_or(|(p, _)| p != params) {
-            self.curves = Some((params.clone(), TireCurves::of(params).map_err(|e| e.to_string())));
+    pub fn ui(&mut self, ui: &mut Ui, params: &VehicleParams, runs: &[TabRun<'_>]) {
+        let specs: Vec<RunSpec> = runs.iter().filter(|(s, _)| s.tires.is_some()).map(|(s, _)| (*s).clone()).collect();
+        if self.curves.as_ref().is_none_or(|(p, s, _)| p != params || *s != specs) {
+            let built = std::iter::once(TireCurves::of(params))
+                .chain(specs.iter().map(|s| TireCurves::of(&s.vehicle(params))))
+                .map(|c| c.map_err(|e| e.to_string()))
+                .collect();
+            self.curves = Some((params.clone(), specs, built));
         }
-        match self.curves.as_ref().map(|(_, c)| c) {
-            Some(Ok(curves)) => self.shown = tire_panel_ui(ui, &mut self.state, curves, runs, None),
+        let Some((_, specs, built)) = self.curves.as_ref() else { return };
+        let vehicle = match built.first() {
+            Some(Ok(c)) => c,
             Some(Err(e)) => {
                 self.shown = TirePanelShown::default();
                 ui.colored_label(ui.visuals().error_fg_color, format!("no tire curves for this car: {e}"));
+                return;
             }
-            None => {}
+            None => return,
+        };
+        let mut sets = vec![CurveSet { curves: vehicle, run: None }];
+        let mut points = Vec::with_capacity(runs.len());
+        for (spec, point) in runs {
+            let mut point = *point;
+            point.curves = 0;
+            if let Some(k) = specs.iter().position(|s| s == *spec)
+                && let Some(Ok(curves)) = built.get(k + 1)
+            {
+                sets.push(CurveSet { curves, run: Some((point.label, point.colour)) });
+                point.curves = sets.len() - 1;
+            }
+            points.push(point);
         }
+        self.shown = tire_panel_ui(ui, &mut self.state, &sets, &points, self.fitted.as_deref());
     }
 }

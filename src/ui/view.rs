@@ -14,6 +14,7 @@ use crate::render::top_down::{
     TopDownScene, Trail, palette, top_down_callback,
 };
 use crate::sim::course::Course;
+use crate::sim::live::RunSpec;
 use crate::sim::{AxleKinematics, Sample};
 
 use super::history::History;
@@ -133,11 +134,66 @@ pub fn model_label(kind: ModelKind) -> &'static str {
     }
 }
 
-/// One car to show: its model, its history and whether its run has stopped (diverged).
+/// Colours of the runs on other tires than the vehicle's, in turn by their place in the run list (sRGB):
+/// green, purple, brown, magenta, teal, olive: none near the models' blue and orange, each readable on the
+/// view's light ground and in a plot.
+pub const EXTRA_RUN_COLOURS: [[f32; 4]; 6] = [
+    [0.18, 0.60, 0.25, 1.0],
+    [0.55, 0.30, 0.75, 1.0],
+    [0.55, 0.35, 0.20, 1.0],
+    [0.85, 0.25, 0.60, 1.0],
+    [0.10, 0.55, 0.60, 1.0],
+    [0.50, 0.52, 0.10, 1.0],
+];
+
+/// How one run is shown everywhere (view, legend, plots, result strip, tire panel): its colour and its
+/// name for people. The models on the vehicle's own tires keep their colours and names (linear blue,
+/// non-linear orange); a run on other tires is named by its tire set and coloured by its place in the
+/// list, so a further run needs no new code here.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunLook {
+    /// sRGB RGBA.
+    pub colour: [f32; 4],
+    /// E.g. `non-linear`, `MF 5.2` (a linear model on other tires: `linear, MF 5.2`).
+    pub label: String,
+}
+
+impl RunLook {
+    /// The look of `spec`, the run at place `nth` (0-based) of the list.
+    #[must_use]
+    pub fn of(spec: &RunSpec, nth: usize) -> Self {
+        match &spec.tires {
+            None => Self { colour: model_colour(spec.kind), label: model_label(spec.kind).to_owned() },
+            Some(t) => Self {
+                colour: EXTRA_RUN_COLOURS[nth % EXTRA_RUN_COLOURS.len()],
+                label: match spec.kind {
+                    ModelKind::Nonlinear => t.label.clone(),
+                    ModelKind::Linear => format!("linear, {}", t.label),
+                },
+            },
+        }
+    }
+
+    /// The looks of every run in `specs`, in order.
+    pub fn of_all<'a>(specs: impl IntoIterator<Item = &'a RunSpec>) -> Vec<Self> {
+        specs.into_iter().enumerate().map(|(nth, spec)| Self::of(spec, nth)).collect()
+    }
+
+    /// The colour for egui.
+    #[must_use]
+    pub fn colour32(&self) -> Color32 {
+        let [r, g, b, a] = crate::render::top_down::rgba8(self.colour);
+        Color32::from_rgba_unmultiplied(r, g, b, a)
+    }
+}
+
+/// One car to show: its model, how it looks, its history and whether its run has stopped (diverged).
 #[derive(Clone, Copy, Debug)]
 pub struct CarInput<'a> {
-    /// Which model.
+    /// Which model (the linear car is drawn on top).
     pub kind: ModelKind,
+    /// Its colour and name.
+    pub look: &'a RunLook,
     /// Its samples, newest last.
     pub history: &'a History,
     /// The run stopped (diverged): the car stays where it was.
@@ -197,8 +253,8 @@ pub struct CourseOverlay<'a> {
     pub course: &'a Course,
     /// Per cone (in the course's order): the heading it fell along, if a run struck it.
     pub struck_heading_rad: Vec<Option<f64>>,
-    /// Each driver's preview point, with its run's model.
-    pub preview_points: Vec<(ModelKind, [f64; 2])>,
+    /// Each driver's preview point, with its run's colour.
+    pub preview_points: Vec<([f32; 4], [f64; 2])>,
 }
 
 /// The scene for `cars` seen by `state.camera`: the course's line, trails under cars, the linear car
@@ -237,21 +293,18 @@ pub fn build_scene(
         if state.driver_line {
             let points_m = c.path.polyline_m(c.start_x_m - 10.0, c.end_x_m + 20.0, 0.25);
             scene.paths.push(Trail { points_m, colour: palette::PATH });
-            scene.markers = overlay
-                .preview_points
-                .iter()
-                .map(|&(kind, at_m)| Marker { at_m, colour: model_colour(kind) })
-                .collect();
+            scene.markers = overlay.preview_points.iter().map(|&(colour, at_m)| Marker { at_m, colour }).collect();
         }
     }
-    // Non-linear first, so the linear car (the thesis' main model) is on top where they overlap.
+    // Non-linear first, so the linear car (the thesis' main model) is on top where they overlap (a stable
+    // sort: runs of one model keep their order).
     let mut ordered: Vec<&CarInput<'_>> = cars.iter().collect();
     ordered.sort_by_key(|c| match c.kind {
         ModelKind::Nonlinear => 0,
         ModelKind::Linear => 1,
     });
     for car in ordered {
-        let colour = model_colour(car.kind);
+        let colour = car.look.colour;
         let Some(latest) = car.history.latest() else {
             continue;
         };
@@ -328,8 +381,8 @@ pub fn view_options_ui(ui: &mut egui::Ui, state: &mut ViewState, has_course: boo
 pub struct Overlay {
     /// Lines in red at the top left (divergence notices).
     pub warnings: Vec<String>,
-    /// Which models are shown, for the legend.
-    pub models: Vec<ModelKind>,
+    /// The runs shown, for the legend.
+    pub runs: Vec<RunLook>,
 }
 
 /// The view itself, filling the rest of `ui`. Returns the rectangle it drew in.
@@ -433,7 +486,7 @@ fn off_screen_markers_ui(painter: &egui::Painter, camera: &Camera, rect: Rect, c
         let tip = centre + dir * tx.min(ty);
         let side = vec2(-dir.y, dir.x) * 7.0;
         let back = tip - dir * 14.0;
-        let colour = model_colour32(car.kind);
+        let colour = car.look.colour32();
         painter.add(egui::Shape::convex_polygon(
             vec![tip, back + side, back - side],
             colour,
@@ -441,24 +494,31 @@ fn off_screen_markers_ui(painter: &egui::Painter, camera: &Camera, rect: Rect, c
         ));
         let centre_m = camera.center_m;
         let distance = (s.x_m - centre_m[0]).hypot(s.y_m - centre_m[1]);
-        let text = format!("{} {distance:.0} m", model_label(car.kind));
+        let text = format!("{} {distance:.0} m", car.look.label);
         let anchor = if dir.x > 0.3 { Align2::RIGHT_CENTER } else { Align2::LEFT_CENTER };
         let at = back - dir * 6.0;
         painter.text(at, anchor, text, FontId::proportional(12.0), colour);
     }
 }
 
-/// Which colour is which model, at the top right.
+/// Which colour is which run, at the top right: as wide as the longest name needs.
 fn legend_ui(painter: &egui::Painter, rect: Rect, overlay: &Overlay) {
+    let font = FontId::proportional(13.0);
+    let text_width = overlay
+        .runs
+        .iter()
+        .map(|r| painter.layout_no_wrap(r.label.clone(), font.clone(), Color32::BLACK).size().x)
+        .fold(60.0_f32, f32::max);
+    let left = rect.right() - 30.0 - text_width;
     let mut y = rect.top() + 10.0;
-    for &kind in &overlay.models {
-        let swatch = Rect::from_min_size(pos2(rect.right() - 96.0, y), vec2(14.0, 10.0));
-        painter.rect_filled(swatch, 2.0, model_colour32(kind));
+    for run in &overlay.runs {
+        let swatch = Rect::from_min_size(pos2(left, y), vec2(14.0, 10.0));
+        painter.rect_filled(swatch, 2.0, run.colour32());
         painter.text(
             swatch.right_center() + vec2(6.0, 0.0),
             Align2::LEFT_CENTER,
-            model_label(kind),
-            FontId::proportional(13.0),
+            &run.label,
+            font.clone(),
             Color32::from_gray(25),
         );
         y += 18.0;

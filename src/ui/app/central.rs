@@ -7,8 +7,8 @@ use crate::sim::driver::{CarState, Pose};
 use crate::ui::plots::{Series, bode_ui, pole_zero_ui, time_plots_ui};
 use crate::ui::probe::mark;
 use crate::ui::results::results_ui;
-use crate::ui::tire_panel::RunPoint;
-use crate::ui::view::{CarInput, CourseOverlay, Overlay, model_colour32, model_label, top_down_ui, view_options_ui};
+use crate::ui::tire_panel::{RunPoint, TabRun};
+use crate::ui::view::{CarInput, CourseOverlay, Overlay, RunLook, top_down_ui, view_options_ui};
 
 /// Below this width of the area right of the controls, in points, the plots go under the view.
 const NARROW_CENTRAL_PT: f32 = 640.0;
@@ -69,13 +69,9 @@ impl YawlabApp {
         ui.separator();
         match self.tab {
             PlotTab::Time => {
-                let series: Vec<Series<'_>> = self
-                    .status
-                    .runs
-                    .iter()
-                    .zip(&self.histories)
-                    .map(|(run, history)| Series { kind: run.spec.kind, history })
-                    .collect();
+                let looks = self.run_looks();
+                let series: Vec<Series<'_>> =
+                    looks.iter().zip(&self.histories).map(|(look, history)| Series { look, history }).collect();
                 time_plots_ui(ui, &mut self.plots, &series, self.status.t_s);
             }
             PlotTab::Bode => {
@@ -91,18 +87,16 @@ impl YawlabApp {
             }
             PlotTab::Tests => crate::ui::tests_panel::tests_panel_ui(ui, &mut self.tests, &self.settings),
             PlotTab::Tires => {
-                let runs: Vec<RunPoint<'_>> = self
+                let looks = self.run_looks();
+                let runs: Vec<TabRun<'_>> = self
                     .status
                     .runs
                     .iter()
+                    .zip(&looks)
                     .zip(&self.histories)
-                    .filter_map(|(run, history)| {
+                    .filter_map(|((run, look), history)| {
                         let sample = history.latest()?;
-                        Some(RunPoint {
-                            label: model_label(run.spec.kind),
-                            colour: model_colour32(run.spec.kind),
-                            sample,
-                        })
+                        Some((&run.spec, RunPoint { curves: 0, label: &look.label, colour: look.colour32(), sample }))
                     })
                     .collect();
                 self.tires.ui(ui, &self.settings.params, &runs);
@@ -121,17 +115,24 @@ impl YawlabApp {
         } else {
             view_options_ui(ui, &mut self.view, course.is_some());
         }
+        let looks = self.run_looks();
         if !self.status.runs.is_empty() {
             let rows = self.limits.rows();
-            let strip = ui.scope(|ui| results_ui(ui, &self.status.runs, course.as_deref(), &rows)).response;
+            let strip = ui.scope(|ui| results_ui(ui, &self.status.runs, &looks, course.as_deref(), &rows)).response;
             mark(ui, "results", strip.rect);
         }
         let cars: Vec<CarInput<'_>> = self
             .status
             .runs
             .iter()
+            .zip(&looks)
             .zip(&self.histories)
-            .map(|(run, history)| CarInput { kind: run.spec.kind, history, stopped: run.divergence.is_some() })
+            .map(|((run, look), history)| CarInput {
+                kind: run.spec.kind,
+                look,
+                history,
+                stopped: run.divergence.is_some(),
+            })
             .collect();
         let overlay_course = course.as_deref().map(|c| {
             // A cone falls along the heading of the first car that struck it, at the time it did.
@@ -159,14 +160,14 @@ impl YawlabApp {
                             r_radps: s.r_radps,
                             steer_rad: s.steer_rad,
                         };
-                        driver.preview_point_m(&state).map(|p| (car.kind, p))
+                        driver.preview_point_m(&state).map(|p| (car.look.colour, p))
                     })
                     .collect(),
                 None => Vec::new(),
             };
             CourseOverlay { course: c, struck_heading_rad, preview_points }
         });
-        let overlay = Overlay { warnings: Vec::new(), models: cars.iter().map(|c| c.kind).collect() };
+        let overlay = Overlay { warnings: Vec::new(), runs: looks.clone() };
         let params = self.sent.settings.params.clone();
         let rect = top_down_ui(ui, &mut self.view, &params, &cars, overlay_course.as_ref(), &overlay);
         mark(ui, "view", rect);
@@ -175,9 +176,24 @@ impl YawlabApp {
             if let Some(s) = car.history.latest() {
                 let p = crate::render::top_down::world_to_screen_px(&self.view.drawn_camera, rect, [s.x_m, s.y_m]);
                 if rect.contains(p) {
-                    mark(ui, format!("car:{}", car.kind.name()), egui::Rect::from_min_size(p, egui::Vec2::ZERO));
+                    mark(ui, format!("car:{}", run_mark_name(car)), egui::Rect::from_min_size(p, egui::Vec2::ZERO));
                 }
             }
         }
+    }
+}
+
+/// The name a car's position is marked by (`car:linear`, `car:nonlinear`, `car:MF 5.2`).
+fn run_mark_name(car: &CarInput<'_>) -> String {
+    match car.look.label.as_str() {
+        "linear" | "non-linear" => car.kind.name().to_owned(),
+        label => label.to_owned(),
+    }
+}
+
+impl YawlabApp {
+    /// How each run of the last batch is shown, in order.
+    pub(super) fn run_looks(&self) -> Vec<RunLook> {
+        RunLook::of_all(self.status.runs.iter().map(|r| &r.spec))
     }
 }

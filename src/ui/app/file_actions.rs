@@ -15,7 +15,7 @@ use crate::ui::probe::mark;
 use crate::ui::settings::Settings;
 
 /// Keys only a scenario file has: a file with any of them at its top is read as a scenario.
-const SCENARIO_KEYS: [&str; 10] = [
+const SCENARIO_KEYS: [&str; 11] = [
     "title",
     "preset",
     "models",
@@ -26,6 +26,7 @@ const SCENARIO_KEYS: [&str; 10] = [
     "steer",
     "driver",
     "disturbance",
+    "run",
 ];
 
 /// True when `text` looks like a scenario file rather than a vehicle file.

@@ -22,7 +22,7 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 use egui::{Color32, Key, Ui};
 
 use crate::export::labelled_traces_csv;
-use crate::model::{Model, ModelKind, ParamError};
+use crate::model::{ModelKind, ParamError};
 use crate::render::top_down::TopDownResources;
 use crate::sim::course::{BodyBox, Course, CourseSpec};
 use crate::sim::live::{Command, LiveRun, LiveStatus, RunState};
@@ -390,8 +390,11 @@ impl YawlabApp {
         let s = &self.settings;
         // Only a vehicle every chosen model accepts goes to the core (the sliders' ranges make sure of it;
         // a file might not).
-        if s.params != self.sent.settings.params || s.scenario.models != self.sent.settings.scenario.models {
-            let vehicle_ok = s.scenario.models.kinds().iter().try_for_each(|&k| Model::new(k, &s.params).map(|_| ()));
+        if s.params != self.sent.settings.params
+            || s.scenario.models != self.sent.settings.scenario.models
+            || s.scenario.extra_runs != self.sent.settings.scenario.extra_runs
+        {
+            let vehicle_ok = s.scenario.runs().iter().try_for_each(|run| run.model(&s.params).map(|_| ()));
             if let Err(e) = vehicle_ok {
                 self.say(format!("vehicle not sent: {e}"), false);
                 return;
@@ -409,7 +412,7 @@ impl YawlabApp {
             self.restart_pending = false;
             return;
         }
-        if list.iter().any(|c| matches!(c, Command::Reset | Command::SetCourse(_) | Command::SetModels(_))) {
+        if list.iter().any(|c| matches!(c, Command::Reset | Command::SetCourse(_) | Command::SetRuns(_))) {
             // The cars start again at the origin: look at them.
             self.view.follow = !self.view.frame_course;
         }
@@ -534,7 +537,7 @@ fn live_run(settings: &Settings) -> Result<(LiveRun, Sent, CourseCache), ParamEr
     let mut courses = CourseCache::default();
     let course = courses.get(settings.scenario.course.as_ref(), &BodyBox::of(&settings.params))?;
     let input = settings.scenario.input_for(&settings.params, course.as_deref(), None)?;
-    let mut run = LiveRun::new(settings.params.clone(), input.clone(), settings.scenario.models)?;
+    let mut run = LiveRun::new(settings.params.clone(), input.clone(), settings.scenario.runs())?;
     if course.is_some() {
         run.apply(Command::SetCourse(course.clone()))?;
     }

@@ -8,7 +8,6 @@ use crate::sim::live::{Command, TIME_SCALE_RANGE};
 
 use super::YawlabApp;
 use crate::ui::probe::mark;
-use crate::ui::view::model_label;
 
 impl YawlabApp {
     pub(super) fn toolbar_ui(&mut self, ui: &mut Ui) {
@@ -106,7 +105,8 @@ impl YawlabApp {
             .status
             .runs
             .iter()
-            .find_map(|r| r.divergence.map(|d| format!("{} car: {d}", model_label(r.spec.kind))));
+            .zip(self.run_looks())
+            .find_map(|(r, look)| r.divergence.map(|d| format!("{} car: {d}", look.label)));
         let fault = self.fault.as_ref().map(|f| format!("{f}: Reset starts it again"));
         let (text, colour) = match (fault.as_ref().or(diverged.as_ref()), &self.note) {
             (Some(d), _) => (d.clone(), Color32::from_rgb(200, 0, 0)),

@@ -17,7 +17,7 @@ pub use pole_zero::pole_zero_ui;
 pub use time::time_plots_ui;
 
 use crate::analysis::Tf;
-use crate::model::{GRAVITY_MPS2, ModelKind};
+use crate::model::GRAVITY_MPS2;
 use crate::sim::Sample;
 use crate::units::nice_ceil;
 
@@ -148,8 +148,8 @@ impl Default for PlotState {
 /// One run's history, for the time plots.
 #[derive(Clone, Copy, Debug)]
 pub struct Series<'a> {
-    /// Which model.
-    pub kind: ModelKind,
+    /// The run's colour and name.
+    pub look: &'a crate::ui::view::RunLook,
     /// Its samples.
     pub history: &'a History,
 }

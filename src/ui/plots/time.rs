@@ -7,7 +7,6 @@ use egui_plot::{GridInput, GridMark, HLine, HoverPosition, Line, Plot, PlotBound
 use super::axes::{padded_range, tick_label, value_grid};
 use super::{AXIS_WIDTH_PT, Channel, PlotState, Series, nice_ceil};
 use crate::ui::history::HISTORY_S;
-use crate::ui::view::{model_colour32, model_label};
 
 /// The time plots, stacked, sharing a scrolling time axis that ends at the run's time `t_end`.
 pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<'_>], t_end: f64) {
@@ -57,7 +56,7 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
                     lo = lo.min(p[1]);
                     hi = hi.max(p[1]);
                 }
-                lines.push((s.kind, points.clone()));
+                lines.push((s.look, points.clone()));
             }
             let (y0, y1) = padded_range(lo, hi);
             let line_width = 1.5 * state.line_scale;
@@ -90,8 +89,8 @@ pub fn time_plots_ui(ui: &mut egui::Ui, state: &mut PlotState, series: &[Series<
                 .show(ui, |plot_ui| {
                     plot_ui.set_plot_bounds(PlotBounds::from_min_max([t0, y0], [t1, y1]));
                     plot_ui.hline(HLine::new("", 0.0).color(Color32::from_gray(150)).width(1.0).allow_hover(false));
-                    for (kind, line) in lines {
-                        plot_ui.line(Line::new(model_label(kind), line).color(model_colour32(kind)).width(line_width));
+                    for (look, line) in lines {
+                        plot_ui.line(Line::new(look.label.as_str(), line).color(look.colour32()).width(line_width));
                     }
                 })
                 .response
