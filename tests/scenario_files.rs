@@ -95,11 +95,10 @@ fn runs_beside_the_models_read_with_their_tires_and_bad_ones_name_their_table() 
     // MF 5.2 tire, read from the `.tir` file the scenario names (the coefficients compared to the file's).
     let s = shipped("three-tires-ramp-step-100kmh").unwrap();
     let runs = s.runs();
-    assert_eq!(runs.iter().map(|r| r.name().into_owned()).collect::<Vec<_>>(), [
-        "linear",
-        "nonlinear",
-        "nonlinear:MF 5.2 245/40 R18"
-    ]);
+    assert_eq!(
+        runs.iter().map(|r| r.name().into_owned()).collect::<Vec<_>>(),
+        ["linear", "nonlinear", "nonlinear:MF 5.2 245/40 R18"]
+    );
     let (name, text) = yawlab::model::SHIPPED_TIRES[0];
     let file = yawlab::model::read_tir(&TirText { name: name.to_owned(), text: text.to_owned() }).unwrap();
     let tires = runs[2].tires.as_deref().unwrap();

@@ -41,6 +41,7 @@ pub mod stats;
 pub mod sync;
 pub mod tests_panel;
 pub mod tire_panel;
+pub mod tire_shelf;
 pub mod view;
 
 pub use app::{Clock, PlotTab, YawlabApp, adapter_line};

@@ -518,12 +518,16 @@ pub struct TiresTab {
     pub state: TirePanelState,
     /// What the curves are of (the car, and each run's tires), and the curves (or why there are none):
     /// the vehicle's first, then one per run on other tires.
-    curves: Option<(VehicleParams, Vec<RunSpec>, Vec<Result<TireCurves, String>>)>,
+    curves: Option<BuiltCurves>,
     /// Test points of a loaded fit (SAE signs), drawn on the curves.
     pub fitted: Option<Vec<TirePoint>>,
     /// What the last frame of the tab showed.
     pub shown: TirePanelShown,
 }
+
+/// What the tab's curves are of (the car, the runs on other tires) and the curves: the car's first, then
+/// one per run on other tires (or why there are none).
+type BuiltCurves = (VehicleParams, Vec<RunSpec>, Vec<Result<TireCurves, String>>);
 
 /// One run as the tab is given it: which run, and its point as the panel draws it (its `curves` index is
 /// the tab's to set).

@@ -134,7 +134,7 @@ pub fn model_label(kind: ModelKind) -> &'static str {
     }
 }
 
-/// Colours of the runs on other tires than the vehicle's, in turn by their place in the run list (sRGB):
+/// Colours of the runs on other tires than the vehicle's, in turn by their place among those runs (sRGB):
 /// green, purple, brown, magenta, teal, olive: none near the models' blue and orange, each readable on the
 /// view's light ground and in a plot.
 pub const EXTRA_RUN_COLOURS: [[f32; 4]; 6] = [
@@ -148,8 +148,8 @@ pub const EXTRA_RUN_COLOURS: [[f32; 4]; 6] = [
 
 /// How one run is shown everywhere (view, legend, plots, result strip, tire panel): its colour and its
 /// name for people. The models on the vehicle's own tires keep their colours and names (linear blue,
-/// non-linear orange); a run on other tires is named by its tire set and coloured by its place in the
-/// list, so a further run needs no new code here.
+/// non-linear orange); a run on other tires is named by its tire set and coloured by its place among the
+/// runs on other tires, so a further run needs no new code here.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunLook {
     /// sRGB RGBA.
@@ -159,7 +159,8 @@ pub struct RunLook {
 }
 
 impl RunLook {
-    /// The look of `spec`, the run at place `nth` (0-based) of the list.
+    /// The look of `spec`; `nth` (0-based) is its place among the runs on other tires (unused for a model
+    /// on the vehicle's own).
     #[must_use]
     pub fn of(spec: &RunSpec, nth: usize) -> Self {
         match &spec.tires {
@@ -176,7 +177,15 @@ impl RunLook {
 
     /// The looks of every run in `specs`, in order.
     pub fn of_all<'a>(specs: impl IntoIterator<Item = &'a RunSpec>) -> Vec<Self> {
-        specs.into_iter().enumerate().map(|(nth, spec)| Self::of(spec, nth)).collect()
+        let mut others = 0;
+        specs
+            .into_iter()
+            .map(|spec| {
+                let look = Self::of(spec, others);
+                others += usize::from(spec.tires.is_some());
+                look
+            })
+            .collect()
     }
 
     /// The colour for egui.

@@ -61,6 +61,18 @@ impl YawlabApp {
             .unwrap_or_else(|| EMPTY.get_or_init(|| History::with_capacity(1)))
     }
 
+    /// Every run of the last batch with its history, in order (the models, then the runs beside them).
+    #[must_use]
+    pub fn run_histories(&self) -> Vec<(&crate::sim::live::RunSpec, &History)> {
+        self.status.runs.iter().map(|r| &r.spec).zip(&self.histories).collect()
+    }
+
+    /// The `.tir` tires known this session (shipped and opened).
+    #[must_use]
+    pub fn tire_shelf(&self) -> &crate::ui::tire_shelf::TireShelf {
+        &self.tire_shelf
+    }
+
     /// The course the live run is on, if any.
     #[must_use]
     pub fn course(&self) -> Option<&Arc<Course>> {

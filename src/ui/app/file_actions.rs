@@ -124,7 +124,9 @@ impl YawlabApp {
     }
 
     /// Takes the files opened since the last frame: a vehicle replaces the sliders' car (speed included), a
-    /// scenario the car and the manoeuvre; either way the run restarts. A file that cannot be used is
+    /// scenario the car and the manoeuvre (either way the run restarts); a `.tir` tire goes on the shelf
+    /// and asks where it goes. `.tir` files a vehicle or scenario names are read beside it (natively) or
+    /// found on the shelf by name. A file that cannot be used is
     /// refused with its file and line, and nothing the user set is lost.
     pub(super) fn take_opened_files(&mut self) {
         for opened in self.files.take_opened() {
@@ -136,8 +138,14 @@ impl YawlabApp {
                     continue;
                 }
             };
+            if crate::ui::tire_shelf::is_tir(&file.name, &file.text) {
+                self.open_tire(&file.name, &file.text);
+                continue;
+            }
             if is_scenario_text(&file.text) {
-                match Scenario::from_toml_str(&file.text, &file.name).and_then(Settings::of_scenario) {
+                let read =
+                    Scenario::from_toml_str_with(&file.text, &file.name, &mut self.tire_shelf.reader(&file.name));
+                match read.and_then(Settings::of_scenario) {
                     Ok(settings) => {
                         self.load_scenario(settings, &file.name);
                         self.file_path.clone_from(&file.name);
@@ -148,7 +156,9 @@ impl YawlabApp {
                     }
                 }
             } else {
-                match VehicleParams::from_toml_str(&file.text, &file.name) {
+                let read =
+                    VehicleParams::from_toml_str_with(&file.text, &file.name, &mut self.tire_shelf.reader(&file.name));
+                match read {
                     Ok(params) => {
                         self.settings.params = params;
                         self.preset_choice = format!("(file) {}", file.name);

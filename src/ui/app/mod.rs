@@ -14,6 +14,7 @@ mod access;
 mod central;
 mod file_actions;
 mod side;
+mod tires;
 mod toolbar;
 
 use std::sync::Arc;
@@ -140,6 +141,8 @@ pub struct YawlabApp {
     tab: PlotTab,
     tests: super::tests_panel::TestsPanel,
     tires: super::tire_panel::TiresTab,
+    /// The `.tir` tires known this session (shipped and opened), for the axles and the runs beside.
+    tire_shelf: super::tire_shelf::TireShelf,
     preset_choice: String,
     screenshots: Screenshots,
     files: Files,
@@ -315,6 +318,7 @@ impl YawlabApp {
             tab: PlotTab::default(),
             tests: super::tests_panel::TestsPanel::default(),
             tires: super::tire_panel::TiresTab::default(),
+            tire_shelf: super::tire_shelf::TireShelf::default(),
             preset_choice,
             screenshots: Screenshots::default(),
             files: Files::default(),

@@ -4,7 +4,7 @@
 use egui::{Color32, RichText, Ui};
 
 use super::YawlabApp;
-use crate::ui::controls::{models_ui, vehicle_ui};
+use crate::ui::controls::vehicle_ui;
 use crate::ui::manoeuvre::manoeuvre_ui;
 use crate::ui::probe::mark;
 use crate::ui::readouts::readouts_ui;
@@ -21,9 +21,10 @@ impl YawlabApp {
             mark(ui, "adapter", response.rect);
         }
         self.files_ui(ui);
+        self.opened_tire_ui(ui);
         egui::CollapsingHeader::new("manoeuvre").default_open(true).show(ui, |ui| {
             let speed = self.settings.params.speed_mps;
-            ui.horizontal_wrapped(|ui| models_ui(ui, &mut self.settings.scenario.models));
+            self.models_and_runs_ui(ui);
             let requests = manoeuvre_ui(ui, &mut self.settings.scenario, speed);
             ui.checkbox(&mut self.restart_on_change, "restart on every change").on_hover_text(
                 "Start the run over from rest whenever a value changes. Off: a slider changes the running car, which \

@@ -1,0 +1,209 @@
+//! The app's tires: a `.tir` file opened goes on the session's shelf and asks where it goes (the front
+//! axle, the rear, both, or a run of its own beside the models); the runs beside the models are listed
+//! under the model choice, each with its colour and a button that takes it away, and a menu adds one
+//! (a shelf tire, the Radt tire, or a lagging tire). What a run is, and how it runs, is the core's
+//! (`sim::live::RunSpec`); this only edits the scenario's list.
+
+use egui::{RichText, Ui};
+
+use super::YawlabApp;
+use crate::model::{Axle, ModelKind, Relaxation, TireChoice};
+use crate::scenario::MAX_EXTRA_RUNS;
+use crate::sim::live::{RunSpec, TireSet};
+use crate::ui::probe::mark;
+use crate::ui::view::RunLook;
+
+/// Where the user put an opened tire.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TirePlace {
+    /// On one axle of the car on the sliders (the non-linear model's tire there).
+    Axle(Axle),
+    /// On both axles of the car.
+    BothAxles,
+    /// A non-linear run of its own beside the models, on this tire on both axles.
+    RunBeside,
+}
+
+impl YawlabApp {
+    /// Puts an opened `.tir` file on the shelf and asks where it goes, or says why it was refused.
+    pub(super) fn open_tire(&mut self, name: &str, text: &str) {
+        match self.tire_shelf.open(name, text) {
+            Ok(t) => {
+                let nominal = t.params.fnomin_n;
+                self.file_error = None;
+                self.say(
+                    format!("read {name} (MF 5.2, FNOMIN {nominal:.0} N): put it on an axle, or run it beside"),
+                    true,
+                );
+            }
+            Err(e) => {
+                self.say(format!("tire not opened: {e}"), false);
+                self.file_error = Some(e.to_string());
+            }
+        }
+    }
+
+    /// Puts shelf tire `index` where the user said.
+    pub fn place_tire(&mut self, index: usize, place: TirePlace) {
+        let Some(tire) = self.tire_shelf.tires().get(index).cloned() else { return };
+        self.tire_shelf.pending = None;
+        match place {
+            TirePlace::Axle(axle) => self.set_axle_tire(&[axle], &tire.choice(), &tire.name),
+            TirePlace::BothAxles => self.set_axle_tire(&[Axle::Front, Axle::Rear], &tire.choice(), &tire.name),
+            TirePlace::RunBeside => self.add_run(RunSpec::on(ModelKind::Nonlinear, tire.tire_set())),
+        }
+    }
+
+    fn set_axle_tire(&mut self, axles: &[Axle], choice: &TireChoice, name: &str) {
+        let mut params = self.settings.params.clone();
+        for axle in axles {
+            match axle {
+                Axle::Front => params.front_tire = choice.clone(),
+                Axle::Rear => params.rear_tire = choice.clone(),
+            }
+        }
+        // A tire the car cannot carry (a relaxation too short at this speed) is refused, the car kept.
+        match params.validate() {
+            Ok(()) => {
+                self.settings.params = params;
+                let on =
+                    if axles.len() == 2 { "both axles".to_owned() } else { format!("the {} axle", axles[0].name()) };
+                self.say(format!("{name} is on {on} (the non-linear car's tire there)"), true);
+            }
+            Err(e) => self.say(format!("{name} not put on: {e}"), false),
+        }
+    }
+
+    /// Adds a run beside the models (at most [`MAX_EXTRA_RUNS`], none twice).
+    pub fn add_run(&mut self, run: RunSpec) {
+        let runs = &mut self.settings.scenario.extra_runs;
+        let label = run.tires.as_ref().map_or_else(String::new, |t| t.label.clone());
+        if runs.contains(&run) {
+            self.say(format!("{label} already runs"), false);
+        } else if runs.len() >= MAX_EXTRA_RUNS {
+            self.say(format!("at most {MAX_EXTRA_RUNS} runs beside the models: take one away first"), false);
+        } else if let Err(e) = run.vehicle(&self.settings.params).validate() {
+            self.say(format!("{label} cannot run on this car: {e}"), false);
+        } else {
+            runs.push(run);
+            self.say(format!("{label} runs beside the models"), true);
+        }
+    }
+
+    /// The question an opened tire asks: where it goes.
+    pub(super) fn opened_tire_ui(&mut self, ui: &mut Ui) {
+        let Some((index, name)) = self.tire_shelf.pending.zip(self.tire_shelf.pending().map(|t| t.stem().to_owned()))
+        else {
+            return;
+        };
+        let mut place = None;
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(format!("{name}.tir:")).strong());
+            for (text, p, help) in [
+                ("front", TirePlace::Axle(Axle::Front), "Put the tire on the front axle of the car on the sliders."),
+                ("rear", TirePlace::Axle(Axle::Rear), "Put the tire on the rear axle of the car on the sliders."),
+                ("both", TirePlace::BothAxles, "Put the tire on both axles of the car on the sliders."),
+                (
+                    "run beside",
+                    TirePlace::RunBeside,
+                    "Run the car on this tire beside the models, in a colour of its own.",
+                ),
+            ] {
+                let b = ui.small_button(text).on_hover_text(help);
+                mark(ui, format!("tire_place:{text}"), b.rect);
+                if b.clicked() {
+                    place = Some(p);
+                }
+            }
+            if ui.small_button("×").on_hover_text("Keep the tire on the shelf for later (the + run menu).").clicked() {
+                self.tire_shelf.pending = None;
+            }
+        });
+        if let Some(p) = place {
+            self.place_tire(index, p);
+        }
+    }
+
+    /// The model choice's row, with the menu that adds a run beside the models at its end; then, when
+    /// there are any, the runs beside, each with its colour and ×.
+    pub(super) fn models_and_runs_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            crate::ui::controls::models_ui(ui, &mut self.settings.scenario.models);
+            self.add_run_menu_ui(ui);
+        });
+        let specs = self.settings.scenario.runs();
+        let base = specs.len() - self.settings.scenario.extra_runs.len();
+        if base == specs.len() {
+            return;
+        }
+        let looks = RunLook::of_all(&specs);
+        let mut remove = None;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("beside").on_hover_text(
+                "Runs beside the models on the same input: the same car on other tires, each in its own colour in the \
+                 view, the plots, the result strip, the tire panel and the CSV.",
+            );
+            for (k, look) in looks.iter().enumerate().skip(base) {
+                let (rect, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
+                ui.painter().rect_filled(rect, 2.0, look.colour32());
+                ui.label(&look.label);
+                let x = ui.small_button("×").on_hover_text(format!("Stop running {}.", look.label));
+                mark(ui, format!("remove_run:{}", k - base), x.rect);
+                if x.clicked() {
+                    remove = Some(k - base);
+                }
+            }
+        });
+        if let Some(k) = remove {
+            let run = self.settings.scenario.extra_runs.remove(k);
+            let label = run.tires.as_ref().map_or_else(String::new, |t| t.label.clone());
+            self.say(format!("{label} no longer runs"), true);
+        }
+    }
+
+    /// "+ run": a shelf tire, the Radt tire, or the linear car with lagging tires, beside the models.
+    fn add_run_menu_ui(&mut self, ui: &mut Ui) {
+        let menu = ui
+            .menu_button("+ run", |ui| {
+                let mut add = None;
+                for tire in self.tire_shelf.tires() {
+                    let b = ui.button(format!("non-linear on {}", tire.stem())).on_hover_text(format!(
+                        "The car on {} (MF 5.2) on both axles, at the tire's own stiffness.",
+                        tire.name
+                    ));
+                    if b.clicked() {
+                        add = Some(RunSpec::on(ModelKind::Nonlinear, tire.tire_set()));
+                    }
+                }
+                let radt = ui
+                    .button("non-linear on the Radt tire")
+                    .on_hover_text("The thesis' tire, scaled to the car's stiffness: beside a car on .tir tires.");
+                if radt.clicked() {
+                    let tires = TireSet {
+                        label: "Radt".to_owned(),
+                        front: Some(TireChoice::radt()),
+                        rear: Some(TireChoice::radt()),
+                    };
+                    add = Some(RunSpec::on(ModelKind::Nonlinear, tires));
+                }
+                let lagging = ui
+                    .button("linear, 0.5 m relaxation")
+                    .on_hover_text("The linear car whose tires lag their slip angle by σ = 0.5 m: four states.");
+                if lagging.clicked() {
+                    let lag = TireChoice { relaxation: Relaxation::LengthM(0.5), ..TireChoice::linear() };
+                    let tires = TireSet { label: "σ 0.5 m".to_owned(), front: Some(lag.clone()), rear: Some(lag) };
+                    add = Some(RunSpec::on(ModelKind::Linear, tires));
+                }
+                ui.label(
+                    RichText::new("Open a .tir file (the path field or browse…) to add its tire here.").small().weak(),
+                );
+                if let Some(run) = add {
+                    self.add_run(run);
+                    ui.close();
+                }
+            })
+            .response
+            .on_hover_text("Run the car on other tires beside the models, each in a colour of its own.");
+        mark(ui, "add_run", menu.rect);
+    }
+}

@@ -1,0 +1,171 @@
+//! More than two runs in the window: the linear car, the Radt car and the same car on an MF 5.2 tire from
+//! a `.tir` file run side by side, each in its own colour in the view, the legend, the plots, the result
+//! strip, the tire panel and the CSV; a `.tir` file opened in the window goes on an axle or runs beside;
+//! a vehicle file naming a `.tir` file beside it opens in the window.
+#![cfg(feature = "gui")]
+// A panic in a test is a failed test, not a crashed user session.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use egui_kittest::kittest::Queryable as _;
+use yawlab::model::{Axle, Model, TireKind};
+use yawlab::sim::Simulation;
+use yawlab::sim::live::LIVE_DT_S;
+use yawlab::ui::{PlotTab, Settings, YawlabApp};
+
+mod support;
+
+use support::{app_at, gpu_or_skip, harness};
+
+fn three_tires(t_s: f64) -> YawlabApp {
+    let scenario = yawlab::scenario::shipped("three-tires-ramp-step-100kmh").unwrap();
+    app_at(Settings::of_scenario(scenario).unwrap(), t_s)
+}
+
+#[test]
+fn snapshot_three_runs_side_by_side() {
+    if !gpu_or_skip("snapshot_three_runs_side_by_side") {
+        return;
+    }
+    // Three cars on a 3° ramp step at 100 km/h: the linear one (blue) turns tightest, the Radt (orange)
+    // and MF 5.2 (green) cars saturate near 1 g and part ways; each has its row in the strip, its line
+    // in the plots and its swatch in the legend.
+    let mut h = harness(three_tires(1.5));
+    h.run();
+    h.snapshot("three_runs_ramp_step_100kmh");
+    for label in ["MF 5.2 245/40 R18", "linear", "non-linear"] {
+        assert!(h.query_all_by_label(label).count() >= 1, "{label} is named");
+    }
+}
+
+#[test]
+fn each_run_is_its_own_offline_run_and_the_csv_names_all_three() {
+    let app = three_tires(1.0);
+    let runs = app.run_histories();
+    assert_eq!(runs.len(), 3);
+    let params = &app.settings().params;
+    for (spec, history) in &runs {
+        // The reference: a Simulation of the run's vehicle (its tires on the car), 1 ms steps.
+        let input = app.settings().scenario.input_for(params, None, None).unwrap();
+        let mut sim = Simulation::new(Model::new(spec.kind, &spec.vehicle(params)).unwrap(), input);
+        let mut reference = vec![sim.sample()];
+        for _ in 1..history.iter().count() {
+            sim.step(LIVE_DT_S);
+            reference.push(sim.sample());
+        }
+        assert_eq!(history.iter().copied().collect::<Vec<_>>(), reference, "{}", spec.name());
+    }
+    let csv = app.history_csv();
+    let models: Vec<&str> =
+        csv.lines().filter(|l| !l.starts_with('#')).skip(1).map(|l| l.rsplit(',').next().unwrap()).collect();
+    for name in ["linear", "nonlinear", "nonlinear:MF 5.2 245/40 R18"] {
+        assert_eq!(models.iter().filter(|m| **m == name).count(), 1001, "{name}");
+    }
+    assert!(csv.contains("# run nonlinear:MF 5.2 245/40 R18: "), "{}", &csv[..400]);
+    // The scenario in the header carries the third run, its tire inline: it reads back with three runs.
+    let scenario: String = csv
+        .lines()
+        .take_while(|l| l.starts_with('#'))
+        .filter_map(|l| l.strip_prefix("#   "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let back = yawlab::scenario::Scenario::from_toml_str(&scenario, "header").unwrap();
+    assert_eq!(back.runs().len(), 3);
+}
+
+#[test]
+fn the_tire_panel_puts_the_mf52_run_on_its_own_curve() {
+    if !gpu_or_skip("the_tire_panel_puts_the_mf52_run_on_its_own_curve") {
+        return;
+    }
+    let mut app = three_tires(1.5);
+    app.set_tab(PlotTab::Tires);
+    let mut h = harness(app);
+    h.run();
+    let shown = h.state().tires_shown().clone();
+    assert_eq!(
+        shown.runs.iter().map(|r| r.label.as_str()).collect::<Vec<_>>(),
+        ["linear", "non-linear", "MF 5.2 245/40 R18"]
+    );
+    // The MF 5.2 run's share of its limit is against the MF 5.2 tire's own limit, |Dy| = |μy|·Fz with
+    // μy = (PDY1 + PDY2·dfz)·LMUY (MF 5.2, 4.E23/4.E30 at zero camber), computed here from the file's
+    // coefficients; the Radt run's is against D1·μ(Fz)·Fz.
+    let app = h.state();
+    let params = &app.settings().params;
+    let (spec, history) = app.run_histories()[2];
+    let tire = spec.tires.as_deref().unwrap().front.clone().unwrap();
+    let TireKind::Tir(tir) = &tire.kind else { panic!() };
+    let p = &tir.params;
+    let sample = history.latest().unwrap();
+    for (k, axle) in [Axle::Front, Axle::Rear].into_iter().enumerate() {
+        let fz = params.tire_load_n(axle);
+        let fz0 = p.fnomin_n * p.lfzo;
+        let dfz = (fz - fz0) / fz0;
+        let limit = ((p.pdy1 + p.pdy2 * dfz) * p.lmuy * fz).abs();
+        let fy = 0.5 * if k == 0 { sample.fy_front_axle_n } else { sample.fy_rear_axle_n };
+        let used = shown.runs[2].utilisation[k].unwrap();
+        assert!((used - fy.abs() / limit).abs() < 1e-9, "{axle:?}: {used} against {}", fy.abs() / limit);
+    }
+    let radt = shown.runs[1].utilisation;
+    assert!(radt.iter().all(|u| u.is_some_and(|u| u > 0.8 && u <= 1.0)), "{radt:?}");
+}
+
+#[test]
+fn a_tir_file_opened_in_the_window_goes_on_an_axle_or_runs_beside_and_vehicle_files_find_theirs() {
+    if !gpu_or_skip("a_tir_file_opened_in_the_window_goes_on_an_axle_or_runs_beside_and_vehicle_files_find_theirs") {
+        return;
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("yawlab-open-tir");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("tires")).unwrap();
+    let tir = dir.join("tires/track.tir");
+    std::fs::write(&tir, yawlab::model::SHIPPED_TIRES[0].1).unwrap();
+    let mut h = harness(app_at(Settings::default(), 0.5));
+    h.run();
+    let open = |h: &mut egui_kittest::Harness<'_, YawlabApp>, path: &std::path::Path| {
+        h.state_mut().set_file_path(&path.display().to_string());
+        h.get_by_label("open").click();
+        h.run();
+    };
+
+    // Opened: the window asks where it goes; "run beside" adds a third car and the run restarts.
+    open(&mut h, &tir);
+    assert!(h.query_by_label_contains("track.tir:").is_some(), "the question names the file");
+    h.get_by_label("run beside").click();
+    h.run();
+    h.run();
+    let names: Vec<String> = h.state().run_histories().iter().map(|(s, _)| s.name().into_owned()).collect();
+    assert_eq!(names, ["linear", "nonlinear", "nonlinear:MF 5.2 track"]);
+    assert!(h.query_by_label_contains("track.tir:").is_none(), "answered");
+
+    // Opened again: on the rear axle only, the car's non-linear rear tire is the file's.
+    open(&mut h, &tir);
+    h.get_by_label("rear").click();
+    h.run();
+    let params = h.state().settings().params.clone();
+    assert!(
+        matches!(&params.rear_tire.kind, TireKind::Tir(t) if t.source.ends_with("track.tir")),
+        "{:?}",
+        params.rear_tire.kind
+    );
+    assert_eq!(params.front_tire, yawlab::model::TireChoice::radt());
+
+    // The run beside goes away with its ×.
+    h.get_by_label("×").click();
+    h.run();
+    assert_eq!(h.state().run_histories().len(), 2);
+
+    // A vehicle file naming a .tir file beside it opens (it was refused before the window read tires).
+    let car = dir.join("car.toml");
+    std::fs::write(&car, "mass_kg = 1600\n[front_tire]\nfile = \"tires/track.tir\"\n").unwrap();
+    open(&mut h, &car);
+    assert!(h.state().file_error().is_none(), "{:?}", h.state().file_error());
+    assert!(matches!(&h.state().settings().params.front_tire.kind, TireKind::Tir(_)));
+    // A broken .tir: refused with its line and key, nothing changed.
+    let before = h.state().settings().clone();
+    let bad = dir.join("bad.tir");
+    std::fs::write(&bad, yawlab::model::SHIPPED_TIRES[0].1.replace("PDY1", "PDY1 = x\n$")).unwrap();
+    open(&mut h, &bad);
+    let e = h.state().file_error().unwrap().to_owned();
+    assert!(e.contains("bad.tir:") && e.contains("PDY1"), "{e}");
+    assert_eq!(h.state().settings().params, before.params);
+}
