@@ -10,6 +10,7 @@ use egui_kittest::kittest::Queryable as _;
 use yawlab::model::{Axle, Model, TireKind};
 use yawlab::sim::Simulation;
 use yawlab::sim::live::LIVE_DT_S;
+use yawlab::tire::{RadtMagicParams, RadtMagicTire, TireModel};
 use yawlab::ui::{PlotTab, Settings, YawlabApp};
 
 mod support;
@@ -168,4 +169,46 @@ fn a_tir_file_opened_in_the_window_goes_on_an_axle_or_runs_beside_and_vehicle_fi
     let e = h.state().file_error().unwrap().to_owned();
     assert!(e.contains("bad.tir:") && e.contains("PDY1"), "{e}");
     assert_eq!(h.state().settings().params, before.params);
+}
+
+#[test]
+fn tire_test_points_opened_in_the_window_are_drawn_and_their_fit_becomes_the_cars_tire() {
+    if !gpu_or_skip("tire_test_points_opened_in_the_window_are_drawn_and_their_fit_becomes_the_cars_tire") {
+        return;
+    }
+    // Points generated from the thesis' Table 3.1 tire at three loads (the seed prints no raw data): the
+    // thesis' fit of them gives Table 3.1's curve back, which the car then carries.
+    let thesis = RadtMagicTire::new(RadtMagicParams::thesis_table_3_1());
+    let mut text = String::from("fz_n,slip_deg,fy_n\n");
+    for fz in [2500.0, 4500.0, 6500.0] {
+        for k in -12..=12 {
+            let deg = f64::from(k);
+            text.push_str(&format!("{fz},{deg},{}\n", thesis.lateral_force_n(deg.to_radians(), fz)));
+        }
+    }
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("yawlab-open-points");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bench.csv");
+    std::fs::write(&file, text).unwrap();
+    let mut settings = Settings::default();
+    settings.params.tire.b1 *= 1.2; // a car on some other tire, so the fit visibly replaces it
+    let mut h = harness(app_at(settings, 0.5));
+    h.run();
+    h.state_mut().set_file_path(&file.display().to_string());
+    h.get_by_label("open").click();
+    h.run();
+    h.run();
+    assert!(h.query_by_label_contains("75 test points at 3 loads").is_some(), "the status line says what was read");
+    // The tires tab shows the points of the load nearest each axle's (one load per plot).
+    assert_eq!(h.state().tires_shown().fitted_points, 50);
+    h.get_by_label("use the fit").click();
+    h.run();
+    let fitted = RadtMagicTire::new(h.state().settings().params.tire.clone());
+    for fz in [2500.0, 4500.0, 6500.0] {
+        for deg in [1.0, 4.0, 10.0] {
+            let (a, b) =
+                (fitted.lateral_force_n(f64::to_radians(deg), fz), thesis.lateral_force_n(f64::to_radians(deg), fz));
+            assert!((a - b).abs() <= 1e-3 * b.abs(), "{fz} N, {deg}°: {a} against Table 3.1's {b}");
+        }
+    }
 }

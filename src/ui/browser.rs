@@ -1,5 +1,6 @@
-//! A file browser for the desktop (native only): a small window listing the folders and the `.toml` files
-//! of a directory, to open a vehicle or scenario file with the mouse; the typed path stays beside it for
+//! A file browser for the desktop (native only): a small window listing the folders and the files the
+//! window opens (`.toml`, `.tir`, `.csv`) of a directory, to open a vehicle, scenario, tire or tire-test
+//! file with the mouse; the typed path stays beside it for
 //! whoever prefers to type. (A system dialog would need GTK or a desktop portal, which neither a bare
 //! desktop nor Xvfb has; this works wherever the window does.)
 
@@ -50,7 +51,9 @@ impl FileBrowser {
                 for entry in read.flatten() {
                     let name = entry.file_name().to_string_lossy().into_owned();
                     let is_dir = entry.file_type().is_ok_and(|t| t.is_dir());
-                    if name.starts_with('.') || !(is_dir || name.ends_with(".toml")) {
+                    let lower = name.to_ascii_lowercase();
+                    let opens = [".toml", ".tir", ".csv"].iter().any(|ext| lower.ends_with(ext));
+                    if name.starts_with('.') || !(is_dir || opens) {
                         continue;
                     }
                     if self.entries.len() == MAX_ENTRIES {

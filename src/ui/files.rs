@@ -405,7 +405,7 @@ mod web {
                     FileError::Browser { action: "make a file input", message: "not an <input>".to_owned() }
                 })?;
             input.set_type("file");
-            input.set_accept(".toml,application/toml,text/plain");
+            input.set_accept(".toml,.tir,.csv,application/toml,text/plain,text/csv");
             input.set_id(VEHICLE_INPUT_ID);
             input.set_hidden(true);
             let target = input.clone();

@@ -89,7 +89,7 @@ impl YawlabApp {
     fn open_file_ui(&mut self, ui: &mut Ui) {
         let open = ui
             .button("open TOML…")
-            .on_hover_text("Open a vehicle or scenario TOML file (see assets/); it replaces the car (and the manoeuvre), and the run restarts.");
+            .on_hover_text("Open a vehicle or scenario TOML file (see assets/): it replaces the car (and the manoeuvre), and the run restarts. A .tir tire file asks which axle it goes on, or runs beside; a CSV of tire-test points (fz_n, slip_deg, fy_n) is drawn on the tire curves and fitted.");
         mark(ui, "open_vehicle", open.rect);
         if open.clicked()
             && let Err(e) = self.files.choose_vehicle(ui.ctx())
@@ -102,16 +102,16 @@ impl YawlabApp {
     fn open_file_ui(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
             let field = ui.add(egui::TextEdit::singleline(&mut self.file_path).hint_text("vehicle or scenario .toml").desired_width(110.0));
-            field.clone().on_hover_text("Path of a vehicle or scenario TOML file, relative to where yawlab was started.");
+            field.clone().on_hover_text("Path of a vehicle or scenario TOML file, a .tir tire file or a CSV of tire-test points, relative to where yawlab was started.");
             let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
             let open = ui
                 .button("open")
-                .on_hover_text("Open the vehicle or scenario TOML file at the path; it replaces the car (and the manoeuvre), and the run restarts.");
+                .on_hover_text("Open the file at the path: a vehicle or scenario TOML replaces the car (and the manoeuvre) and the run restarts; a .tir tire asks which axle it goes on, or runs beside; a CSV of tire-test points (fz_n, slip_deg, fy_n) is drawn on the tire curves and fitted.");
             mark(ui, "open_vehicle", open.rect);
             if open.clicked() || entered {
                 self.files.open_path(&self.file_path);
             }
-            let browse = ui.button("browse…").on_hover_text("Pick the file in a list of folders and .toml files.");
+            let browse = ui.button("browse…").on_hover_text("Pick the file in a list of folders and the files yawlab opens (.toml, .tir, .csv).");
             mark(ui, "browse", browse.rect);
             if browse.clicked() {
                 self.browser.open_at(std::path::Path::new(self.file_path.trim()));
@@ -140,6 +140,10 @@ impl YawlabApp {
             };
             if crate::ui::tire_shelf::is_tir(&file.name, &file.text) {
                 self.open_tire(&file.name, &file.text);
+                continue;
+            }
+            if file.name.to_ascii_lowercase().ends_with(".csv") {
+                self.open_tire_points(&file.name, &file.text);
                 continue;
             }
             if is_scenario_text(&file.text) {

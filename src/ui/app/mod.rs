@@ -143,6 +143,8 @@ pub struct YawlabApp {
     tires: super::tire_panel::TiresTab,
     /// The `.tir` tires known this session (shipped and opened), for the axles and the runs beside.
     tire_shelf: super::tire_shelf::TireShelf,
+    /// The tire-test points opened last (their file) and the thesis' fit of them, if it converged.
+    fit: Option<(String, Option<crate::tire::RadtFit>)>,
     preset_choice: String,
     screenshots: Screenshots,
     files: Files,
@@ -319,6 +321,7 @@ impl YawlabApp {
             tests: super::tests_panel::TestsPanel::default(),
             tires: super::tire_panel::TiresTab::default(),
             tire_shelf: super::tire_shelf::TireShelf::default(),
+            fit: None,
             preset_choice,
             screenshots: Screenshots::default(),
             files: Files::default(),

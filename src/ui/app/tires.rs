@@ -13,6 +13,11 @@ use crate::sim::live::{RunSpec, TireSet};
 use crate::ui::probe::mark;
 use crate::ui::view::RunLook;
 
+/// The part of a path after its last `/` or `\`.
+fn base_name(path: &str) -> &str {
+    path.rsplit(['/', '\\']).next().unwrap_or(path)
+}
+
 /// Where the user put an opened tire.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TirePlace {
@@ -38,6 +43,31 @@ impl YawlabApp {
             }
             Err(e) => {
                 self.say(format!("tire not opened: {e}"), false);
+                self.file_error = Some(e.to_string());
+            }
+        }
+    }
+
+    /// Takes an opened CSV of tire-test points (`fz_n, slip_deg, fy_n`): the tires tab draws them on the
+    /// curves, and the thesis' fit of them (Cc and μ per load, the collapsed curve) is offered as the car's
+    /// Radt tire.
+    pub(super) fn open_tire_points(&mut self, name: &str, text: &str) {
+        match crate::tire::parse_tire_points_csv(text, name) {
+            Ok(points) => {
+                let fit = crate::tire::fit_radt(&points);
+                let loads = crate::tire::group_by_load(&points).len();
+                let fitted = match &fit {
+                    Ok(f) => format!("; the thesis' fit: rms {:.0} N", f.rms_n),
+                    Err(e) => format!("; no fit: {e}"),
+                };
+                self.say(format!("read {} test points at {loads} loads from {name}{fitted}", points.len()), true);
+                self.file_error = None;
+                self.tires.fitted = Some(points);
+                self.fit = Some((name.to_owned(), fit.ok()));
+                self.tab = crate::ui::PlotTab::Tires;
+            }
+            Err(e) => {
+                self.say(format!("points not opened: {e}"), false);
                 self.file_error = Some(e.to_string());
             }
         }
@@ -90,8 +120,38 @@ impl YawlabApp {
         }
     }
 
-    /// The question an opened tire asks: where it goes.
+    /// The question loaded test points ask: use their fit as the car's tire? And a way to clear them.
+    fn fit_points_ui(&mut self, ui: &mut Ui) {
+        let Some((name, fit)) = &self.fit else { return };
+        let (name, fit) = (base_name(name).to_owned(), fit.clone());
+        let mut clear = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(format!("{name}:")).strong());
+            if let Some(fit) = fit {
+                let b = ui.small_button("use the fit").on_hover_text(format!(
+                    "Make the thesis' fit of these points (rms {:.0} N) the car's Radt tire: the [tire] table of the \
+                     axles whose tire is Radt (scaled to the car's stiffness, as the thesis scales it).",
+                    fit.rms_n
+                ));
+                mark(ui, "use_fit", b.rect);
+                if b.clicked() {
+                    self.settings.params.tire = fit.params;
+                    self.say(format!("the car's Radt tire is the fit of {name}"), true);
+                }
+            }
+            if ui.small_button("×").on_hover_text("Take the test points off the tire curves.").clicked() {
+                clear = true;
+            }
+        });
+        if clear {
+            self.fit = None;
+            self.tires.fitted = None;
+        }
+    }
+
+    /// The question an opened tire asks: where it goes; and the loaded test points'.
     pub(super) fn opened_tire_ui(&mut self, ui: &mut Ui) {
+        self.fit_points_ui(ui);
         let Some((index, name)) = self.tire_shelf.pending.zip(self.tire_shelf.pending().map(|t| t.stem().to_owned()))
         else {
             return;
