@@ -452,6 +452,16 @@ async function exerciseApp({ page, canvas, mode, spec, check, result }) {
       `${s.preset}: ${s.speed_kmh} km/h, ${s.verdict}`);
   });
 
+  await step("upload a .tir tire and run it beside the models", async () => {
+    const tir = await fsp.readFile(new URL("../assets/tires/sedan-245-40r18.tir", import.meta.url), "utf8");
+    await upload("track.tir", tir);
+    await clickWidget(page, box, "tire_place:run beside");
+    probe = await waitForProbe(page, "a third run", (p) => p.state.runs.length === 3, 20_000);
+    check("an uploaded .tir tire runs beside the models as a third car",
+      probe.state.runs[2] === "nonlinear:MF 5.2 track" && probe.state.vehicle_error === null,
+      `runs: ${probe.state.runs.join(", ")}`);
+  });
+
   await step("screenshot download", async () => {
     const { name, file, bytes } = await download("screenshot");
     const size = pngSize(bytes);

@@ -63,6 +63,8 @@ pub struct ProbeState {
     pub preset: String,
     /// Which models run: `linear`, `nonlinear` or `both`.
     pub models: String,
+    /// Every run of the live run, by its export name (`linear`, `nonlinear`, `nonlinear:MF 5.2 …`).
+    pub runs: Vec<String>,
     /// Stable at the current speed (the linear model's poles); `None` when the vehicle does not validate.
     pub stable: Option<bool>,
     /// The stability line of the readouts, as shown.

@@ -251,6 +251,7 @@ impl YawlabApp {
                 speed_kmh: crate::model::mps_to_kmh(self.settings.params.speed_mps),
                 preset: crate::ui::controls::preset_label_shown(&self.preset_choice, &self.settings.params),
                 models: self.sent.settings.scenario.models.name().to_owned(),
+                runs: self.status.runs.iter().map(|r| r.spec.name().into_owned()).collect(),
                 stable,
                 verdict,
                 linear_diverged: diverged(ModelKind::Linear),
