@@ -1,5 +1,5 @@
 //! What each fuzz target feeds the library, and what it asserts. Shared by the fuzz targets
-//! (fuzz/fuzz_targets/*.rs) and by `cargo test` (tests/fuzz_regressions.rs runs every input a fuzzer
+//! (fuzz/fuzz_targets/*.rs) and by `cargo test` (tests/suite/fuzz_regressions.rs runs every input a fuzzer
 //! ever crashed on through the same function), so a regression test checks exactly what the fuzzer did.
 //!
 //! A reader either refuses the text with an error that names the file and its line (`fuzz.toml:3: ...`),

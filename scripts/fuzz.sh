@@ -8,7 +8,7 @@
 # Needs `cargo install cargo-fuzz` and `rustup toolchain install nightly`. New inputs go to
 # fuzz/target/corpus/<target>/ (git-ignored); the committed seeds in fuzz/corpus/<target>/ are read, never
 # written. A crash leaves its input in fuzz/artifacts/<target>/: copy it to tests/fuzz-regressions/<target>/
-# so `cargo test --test fuzz_regressions` keeps checking it, then fix the library. One process per target
+# so `cargo test --test suite fuzz_regressions::` keeps checking it, then fix the library. One process per target
 # (this is a shared 2-core machine). FUZZ_SANITIZER picks the sanitizer (default none: the code under test
 # is safe Rust, and without AddressSanitizer a target runs several times faster; `address` to check the
 # dependencies' unsafe code too).

@@ -2,7 +2,7 @@
 //! polynomial det(sI − A) and the numerators C·adj(sI − A)·B + D·det(sI − A), by the Faddeev–LeVerrier
 //! recursion (M₀ = 0; Mₖ = A·Mₖ₋₁ + c_{n−k+1}·I, c_{n−k} = −tr(A·Mₖ)/k; adj(sI − A) = Σ Mₖ·s^{n−k}).
 //! It is exact in exact arithmetic; for the four states of the 2-DOF model with tire lag it agrees with
-//! the resolvent (sI − A)⁻¹ to about 1e-12 (tests/relaxation.rs).
+//! the resolvent (sI − A)⁻¹ to about 1e-12 (tests/suite/relaxation.rs).
 
 use nalgebra::DMatrix;
 

@@ -152,7 +152,7 @@ fn an_mf52_set_fitted_to_radt_points_has_radts_curves_within_its_residual() {
 #[test]
 fn an_mf52_fit_of_an_mf52_tire_gives_back_its_stiffness_and_friction() {
     // A symmetric MF 5.2 tire (the sample file without shifts or asymmetry), its own points.
-    let sample = Mf52Tire::from_tir_str(include_str!("../assets/tires/sedan-245-40r18.tir"), "s.tir").unwrap();
+    let sample = Mf52Tire::from_tir_str(include_str!("../../assets/tires/sedan-245-40r18.tir"), "s.tir").unwrap();
     let truth =
         Mf52LateralParams { phy1_rad: 0.0, phy2_rad: 0.0, pvy1: 0.0, pvy2: 0.0, pey3: 0.0, ..sample.params().clone() };
     let tire = Mf52Tire::new(truth).unwrap();

@@ -2,7 +2,7 @@
 //! exist is a missing key (never NaN or null), the numbers are the library's to the bit (in the units the
 //! keys name) and agree with MODEL.md's closed forms; bad options are refused naming the option, the value
 //! and the allowed range, never with a panic.
-
+#![cfg(feature = "cli")]
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 

@@ -1,6 +1,6 @@
 //! The command line, run as a user runs it: its output parses and agrees with the library; bad input gets
 //! a clear error on stderr and a non-zero exit, never a panic. Files and presets are validated.
-
+#![cfg(feature = "cli")]
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 

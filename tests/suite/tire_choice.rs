@@ -13,7 +13,7 @@ use yawlab::model::{
 use yawlab::sim::{InputSpec, Method, RunOptions, SteerProfile, SteerShape, Tolerances, run};
 use yawlab::tire::{AnyTire, LinearTire, Mf52AxleTire, Mf52Tire, RadtMagicTire, TireModel};
 
-const SEDAN_TIR: &str = include_str!("../assets/tires/sedan-245-40r18.tir");
+const SEDAN_TIR: &str = include_str!("../../assets/tires/sedan-245-40r18.tir");
 
 /// A reader that knows one file, `tires/sedan.tir`, and says "no such file" for any other.
 fn one_file(path: &str) -> Result<TirText, String> {

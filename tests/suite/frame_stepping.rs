@@ -4,7 +4,7 @@
 //! native `sim` thread's trace and an offline run of the same inputs; its CSV export holds exactly those
 //! samples in `yawlab simulate --csv`'s columns.
 //!
-//! (`tests/live.rs` proves the same for `LiveRun` alone; this is the app-level check.)
+//! (`tests/suite/live.rs` proves the same for `LiveRun` alone; this is the app-level check.)
 #![cfg(feature = "gui")]
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]

@@ -37,7 +37,7 @@ fn gpu_or_skip(test: &str) -> bool {
     true
 }
 
-/// A kittest harness running the app's whole frame on wgpu, as `tests/ui.rs` builds it.
+/// A kittest harness running the app's whole frame on wgpu, as `tests/suite/ui.rs` builds it.
 fn harness(app: YawlabApp) -> Harness<'static, YawlabApp> {
     let render_state = egui_kittest::wgpu::create_render_state(
         egui_kittest::wgpu::default_wgpu_setup(),

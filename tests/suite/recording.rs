@@ -17,9 +17,7 @@ use yawlab::ui::display::{Display, Theme};
 use yawlab::ui::offscreen::{OffscreenRenderer, SETTLE_FRAMES};
 use yawlab::ui::{Settings, YawlabApp};
 
-mod support;
-
-use support::{gpu_or_skip, snapshot_options};
+use crate::support::{gpu_or_skip, snapshot_options};
 
 fn out_path(name: &str) -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join(name)
@@ -220,7 +218,7 @@ fn ctrl_plus_minus_and_zero_change_the_ui_scale_setting() {
     if !gpu_or_skip("ctrl_plus_minus_and_zero_change_the_ui_scale_setting") {
         return;
     }
-    let mut h = support::harness(projector_app(1.0, Theme::Standard));
+    let mut h = crate::support::harness(projector_app(1.0, Theme::Standard));
     h.run();
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Plus);
     h.run();

@@ -1,5 +1,5 @@
 //! Property tests of the core (proptest): random valid cars at random speeds under random inputs, and the
-//! invariants every one of them must keep. Core only: `cargo test --no-default-features --test properties`.
+//! invariants every one of them must keep. Core only: `cargo test --no-default-features --test suite properties::`.
 //!
 //! Each property runs a bounded number of cases by default (the numbers in `config(..)`, chosen so the file
 //! takes well under half a minute in the debug test profile on two cores); `PROPTEST_CASES=N` runs N cases
@@ -25,9 +25,7 @@ use yawlab::sim::{
 };
 use yawlab::tire::RadtMagicParams;
 
-#[path = "../fuzz/checks.rs"]
-#[allow(dead_code)]
-mod checks;
+use crate::checks;
 
 /// `default` cases, or `PROPTEST_CASES` when it is set.
 fn config(default: u32) -> ProptestConfig {
@@ -668,7 +666,7 @@ fn smooth_input() -> impl Strategy<Value = InputSpec> {
 /// second- and third-order solutions at the step's end. The error a user sees is more than that: the
 /// steps' errors carried on by the dynamics, the third-order solution it keeps (usually better than the
 /// estimate says, not always), and between step ends the cubic Hermite interpolant, whose error nothing
-/// controls. A first draft allowed 10 (what tests/core_exact.rs allows the sedan) and failed: over 712
+/// controls. A first draft allowed 10 (what tests/suite/core_exact.rs allows the sedan) and failed: over 712
 /// runs of this property (`YAWLAB_PROPERTY_STATS=1 PROPTEST_CASES=400`) the worst error was 51
 /// tolerances (median 1.9, 99th percentile 14), and the worst cases are a light car whose front tire
 /// saturates within a degree of slip, where v at a zero crossing of αf is interpolated across a long step:

@@ -1,6 +1,6 @@
 //! `yawlab drive` and the scenario options of `simulate` and `sweep`, run as a user runs them: the JSON has
 //! exactly the documented keys and agrees with the library bit for bit; bad input is refused clearly.
-
+#![cfg(feature = "cli")]
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 

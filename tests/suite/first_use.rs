@@ -5,10 +5,8 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-mod support;
-
+use crate::support::{app_at, gpu_or_skip, harness};
 use egui_kittest::kittest::Queryable as _;
-use support::{app_at, gpu_or_skip, harness};
 use yawlab::model::{ModelKind, kmh_to_mps};
 use yawlab::scenario::Scenario;
 use yawlab::sim::course::{CourseSpec, SlalomSpec};

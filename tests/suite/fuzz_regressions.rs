@@ -17,8 +17,7 @@ use yawlab::sim::{
     SteerHistory, Tolerances, run,
 };
 
-#[path = "../fuzz/checks.rs"]
-mod checks;
+use crate::checks;
 
 /// Runs `check` on every file of `dir` (relative to the package), and says which file failed.
 fn each_file(dir: &str, check: fn(&str)) -> usize {

@@ -13,9 +13,7 @@ use yawlab::sim::live::LIVE_DT_S;
 use yawlab::tire::{RadtMagicParams, RadtMagicTire, TireModel};
 use yawlab::ui::{PlotTab, Settings, YawlabApp};
 
-mod support;
-
-use support::{app_at, gpu_or_skip, harness};
+use crate::support::{app_at, gpu_or_skip, harness};
 
 fn three_tires(t_s: f64) -> YawlabApp {
     let scenario = yawlab::scenario::shipped("three-tires-ramp-step-100kmh").unwrap();

@@ -21,9 +21,7 @@ use yawlab::scenario::{InputKind, Scenario};
 use yawlab::sim::live::ModelChoice;
 use yawlab::ui::{PlotTab, Settings, YawlabApp};
 
-mod support;
-
-use support::{SIZE, app_at, gpu_or_skip, harness};
+use crate::support::{SIZE, app_at, gpu_or_skip, harness};
 
 // ---------------------------------------------------------------------------------------------
 // Snapshots

@@ -1,0 +1,43 @@
+//! yawlab's integration tests, one test binary: each module is what was a test file of its own (a file per
+//! subject: the thesis' claims, the CLI, courses, the UI, ...). One binary links the library and its GPU and
+//! UI stack once instead of once per file, which was most of the test build's time (a debug test binary
+//! is ~440 MB to link; there were 25). Run one subject with `cargo test --test suite ui::`, one test by
+//! its name as before.
+//!
+//! Modules that need the window's stack or the command line are compiled only with those features, as
+//! their files were (`cargo test --no-default-features` runs the core's).
+
+// Shared by the UI modules: the window size, the GPU check, the harness.
+#[cfg(feature = "gui")]
+mod support;
+
+// The fuzz targets' checks: the fuzz regressions replay them, the property tests reuse them.
+#[path = "../../fuzz/checks.rs"]
+#[allow(dead_code)]
+mod checks;
+
+mod cli;
+mod core_exact;
+mod courses;
+mod drive_cli;
+mod first_use;
+mod frame_stepping;
+mod fuzz_regressions;
+mod gpu_smoke;
+mod live;
+mod properties;
+mod recording;
+mod relaxation;
+mod runs;
+mod scenario_files;
+mod shader_validation;
+mod standard_cli;
+mod standard_scenarios;
+mod standard_tests;
+mod steady_state;
+mod tests_tab;
+mod thesis_claims;
+mod tire_choice;
+mod tire_fit;
+mod tire_panel;
+mod ui;
