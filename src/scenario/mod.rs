@@ -378,6 +378,17 @@ impl Scenario {
                     allowed: format!("\"{label}\" is not a run's name: 1 to {MAX_LABEL_CHARS} characters, no comma, quote or line break").into(),
                 });
             }
+            let taken = self.extra_runs[..i].iter().any(|r| r.tires.as_ref().is_some_and(|t| t.label == label));
+            if taken {
+                return Err(ParamError {
+                    field: format!("run.{}.label", i + 1).into(),
+                    value: f64::NAN,
+                    allowed: format!(
+                        "\"{label}\" names an earlier run too: each run's name is its own (the CSV's model column)"
+                    )
+                    .into(),
+                });
+            }
         }
         let d = &self.disturbance;
         check("disturbance.aero_force_n", d.aero_force_n, d.aero_force_n.abs() <= 1e6, "[-1e6, 1e6] N")?;

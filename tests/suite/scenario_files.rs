@@ -115,6 +115,8 @@ fn runs_beside_the_models_read_with_their_tires_and_bad_ones_name_their_table() 
     assert!(e.starts_with("bad.toml:3:") && e.contains("run.1.rear_tire.relaxation_length_m = -1"), "{e}");
     let e = refused("[[run]]\nlabel = \"a\"\nmodel = \"quadratic\"\n");
     assert!(e.starts_with("bad.toml:3:") && e.contains("quadratic"), "{e}");
+    let e = refused("[[run]]\nlabel = \"a\"\n[[run]]\nlabel = \"a\"\n");
+    assert!(e.starts_with("bad.toml:4:") && e.contains("run.2.label") && e.contains("earlier run"), "{e}");
     let many: String = (1..=7).map(|i| format!("[[run]]\nlabel = \"r{i}\"\n")).collect();
     let e = refused(&many);
     assert!(e.contains("run = 7") && e.contains("at most 6"), "{e}");

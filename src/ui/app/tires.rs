@@ -20,7 +20,7 @@ fn base_name(path: &str) -> &str {
 
 /// Where the user put an opened tire.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TirePlace {
+pub(super) enum TirePlace {
     /// On one axle of the car on the sliders (the non-linear model's tire there).
     Axle(Axle),
     /// On both axles of the car.
@@ -74,7 +74,7 @@ impl YawlabApp {
     }
 
     /// Puts shelf tire `index` where the user said.
-    pub fn place_tire(&mut self, index: usize, place: TirePlace) {
+    pub(super) fn place_tire(&mut self, index: usize, place: TirePlace) {
         let Some(tire) = self.tire_shelf.tires().get(index).cloned() else { return };
         self.tire_shelf.pending = None;
         match place {
@@ -104,9 +104,20 @@ impl YawlabApp {
         }
     }
 
-    /// Adds a run beside the models (at most [`MAX_EXTRA_RUNS`], none twice).
-    pub fn add_run(&mut self, run: RunSpec) {
+    /// Adds a run beside the models (at most [`MAX_EXTRA_RUNS`], none twice); a name already taken gets a
+    /// number, so each run's name stays its own.
+    pub(super) fn add_run(&mut self, mut run: RunSpec) {
         let runs = &mut self.settings.scenario.extra_runs;
+        let taken = |label: &str| runs.iter().any(|r| r.tires.as_ref().is_some_and(|t| t.label == label));
+        if let Some(tires) = run.tires.as_mut()
+            && taken(&tires.label)
+            && !runs.contains(&RunSpec { kind: run.kind, tires: Some(tires.clone()) })
+        {
+            let base: String = tires.label.chars().take(crate::scenario::MAX_LABEL_CHARS - 4).collect();
+            if let Some(free) = (2..10).map(|n| format!("{base} ({n})")).find(|l| !taken(l)) {
+                std::sync::Arc::make_mut(tires).label = free;
+            }
+        }
         let label = run.tires.as_ref().map_or_else(String::new, |t| t.label.clone());
         if runs.contains(&run) {
             self.say(format!("{label} already runs"), false);
