@@ -9,10 +9,12 @@
 //! end that opened it.
 
 mod file;
+mod runs;
 
 use std::sync::Arc;
 
 pub use file::ScenarioError;
+pub use runs::{MAX_EXTRA_RUNS, MAX_LABEL_CHARS, label_ok};
 
 use serde::{Deserialize, Serialize};
 
@@ -198,22 +200,6 @@ pub struct Scenario {
     pub test: Option<StandardTest>,
 }
 
-/// The most runs a scenario adds beside its models (`[[run]]`): with both models, eight cars in all.
-pub const MAX_EXTRA_RUNS: usize = 6;
-
-/// The longest name of a run, characters.
-pub const MAX_LABEL_CHARS: usize = 40;
-
-/// A run's name fits a legend and a CSV cell: 1 to [`MAX_LABEL_CHARS`] characters, no comma, quote or
-/// control character.
-#[must_use]
-pub fn label_ok(label: &str) -> bool {
-    let n = label.chars().count();
-    (1..=MAX_LABEL_CHARS).contains(&n)
-        && !label.trim().is_empty()
-        && !label.chars().any(|c| c == ',' || c == '"' || c.is_control())
-}
-
 /// The default overall steering ratio, handwheel per road-wheel angle: 16:1, a typical passenger car's.
 pub const DEFAULT_STEERING_RATIO: f64 = 16.0;
 
@@ -316,23 +302,6 @@ impl Scenario {
         }
     }
 
-    /// Each extra run's vehicle (`params` on the run's tires) validated; the error names the run's table,
-    /// e.g. `run.1.front_tire.relaxation_length_m`.
-    pub fn check_extra_runs(&self, params: &VehicleParams) -> Result<(), ParamError> {
-        for (i, run) in self.extra_runs.iter().enumerate() {
-            run.vehicle(params).validate().map_err(|e| e.in_table(&format!("run.{}", i + 1)))?;
-        }
-        Ok(())
-    }
-
-    /// Every run, in order: the models on the vehicle's own tires, then the extra runs.
-    #[must_use]
-    pub fn runs(&self) -> Vec<RunSpec> {
-        let mut runs = self.models.runs();
-        runs.extend(self.extra_runs.iter().cloned());
-        runs
-    }
-
     /// The vehicle, at the scenario's speed if it sets one, validated.
     pub fn vehicle(&self) -> Result<VehicleParams, ScenarioError> {
         let mut params = match &self.vehicle {
@@ -366,30 +335,7 @@ impl Scenario {
         if let Some(test) = &self.test {
             test.validate().map_err(|e| e.in_table("test"))?;
         }
-        #[allow(clippy::cast_precision_loss)]
-        let runs = self.extra_runs.len() as f64;
-        check("run", runs, self.extra_runs.len() <= MAX_EXTRA_RUNS, "at most 6 [[run]] tables")?;
-        for (i, run) in self.extra_runs.iter().enumerate() {
-            let label = run.tires.as_ref().map_or("", |t| t.label.as_str());
-            if !label_ok(label) {
-                return Err(ParamError {
-                    field: format!("run.{}.label", i + 1).into(),
-                    value: f64::NAN,
-                    allowed: format!("\"{label}\" is not a run's name: 1 to {MAX_LABEL_CHARS} characters, no comma, quote or line break").into(),
-                });
-            }
-            let taken = self.extra_runs[..i].iter().any(|r| r.tires.as_ref().is_some_and(|t| t.label == label));
-            if taken {
-                return Err(ParamError {
-                    field: format!("run.{}.label", i + 1).into(),
-                    value: f64::NAN,
-                    allowed: format!(
-                        "\"{label}\" names an earlier run too: each run's name is its own (the CSV's model column)"
-                    )
-                    .into(),
-                });
-            }
-        }
+        self.validate_extra_runs()?;
         let d = &self.disturbance;
         check("disturbance.aero_force_n", d.aero_force_n, d.aero_force_n.abs() <= 1e6, "[-1e6, 1e6] N")?;
         let slope = d.slope_rad.to_degrees();

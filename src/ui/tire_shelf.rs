@@ -50,7 +50,8 @@ impl ShelfTire {
 }
 
 /// The part of a path after its last `/` or `\`.
-fn base_name(path: &str) -> &str {
+#[must_use]
+pub fn base_name(path: &str) -> &str {
     path.rsplit(['/', '\\']).next().unwrap_or(path)
 }
 

@@ -11,12 +11,8 @@ use crate::model::{Axle, ModelKind, Relaxation, TireChoice};
 use crate::scenario::MAX_EXTRA_RUNS;
 use crate::sim::live::{RunSpec, TireSet};
 use crate::ui::probe::mark;
+use crate::ui::tire_shelf::base_name;
 use crate::ui::view::RunLook;
-
-/// The part of a path after its last `/` or `\`.
-fn base_name(path: &str) -> &str {
-    path.rsplit(['/', '\\']).next().unwrap_or(path)
-}
 
 /// Where the user put an opened tire.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -146,8 +142,16 @@ impl YawlabApp {
                 ));
                 mark(ui, "use_fit", b.rect);
                 if b.clicked() {
-                    self.settings.params.tire = fit.params;
-                    self.say(format!("the car's Radt tire is the fit of {name}"), true);
+                    let mut params = self.settings.params.clone();
+                    params.tire = fit.params;
+                    // A fit outside a vehicle's allowed ranges is refused, the car kept.
+                    match params.validate() {
+                        Ok(()) => {
+                            self.settings.params = params;
+                            self.say(format!("the car's Radt tire is the fit of {name}"), true);
+                        }
+                        Err(e) => self.say(format!("the fit of {name} cannot be the car's tire: {e}"), false),
+                    }
                 }
             }
             if ui.small_button("×").on_hover_text("Take the test points off the tire curves.").clicked() {
