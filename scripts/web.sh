@@ -253,8 +253,10 @@ ensure_wasm_bindgen() {
 
 install_wasm_bindgen() {
   # Stable builds the host tool; a target dir of its own, kept until the install succeeds, so a
-  # retry after a failure does not start over.
-  env -u CARGO_TARGET_DIR -u RUSTFLAGS cargo +stable install wasm-bindgen-cli --version "$WB_VERSION" \
+  # retry after a failure does not start over. A debug build: on this machine, one after the other, it installs
+  # in 101 s against the release build's 205 s and runs in 3.8 s against 1.1 s on yawlab's wasm, with
+  # byte-identical output (CI installs it every run).
+  env -u CARGO_TARGET_DIR -u RUSTFLAGS cargo +stable install wasm-bindgen-cli --version "$WB_VERSION" --debug \
     --root "$TOOLS/wasm-bindgen-$WB_VERSION" --target-dir "$TOOLS/build-wasm-bindgen" -j "$JOBS" --quiet
   rm -rf "$TOOLS/build-wasm-bindgen"
 }
