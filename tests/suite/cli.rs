@@ -4,29 +4,11 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::process::{Command, Output};
-
 use yawlab::analysis::{HandlingFigures, LinearAnalysis, SpeedFigures, SteadyStateGains, Tf, bode_all};
 use yawlab::model::{Model, ModelKind, VehicleParams, kmh_to_mps};
 use yawlab::sim::{InputSpec, RunOptions, SteerHistory, SteerProfile, SteerShape, run};
 
-fn yawlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_yawlab")).args(args).output().expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = yawlab(args);
-    assert!(out.status.success(), "yawlab {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn fails(args: &[&str]) -> String {
-    let out = yawlab(args);
-    assert!(!out.status.success(), "yawlab {args:?} should fail");
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert!(!err.contains("panicked"), "yawlab {args:?} panicked: {err}");
-    err
-}
+use crate::cli_support::{fails, ok};
 
 fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();

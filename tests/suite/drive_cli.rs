@@ -4,30 +4,13 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::process::{Command, Output};
 use std::sync::Arc;
 
 use yawlab::model::{ModelKind, kmh_to_mps};
 use yawlab::scenario::Scenario;
 use yawlab::sim::course::{CourseSpec, IsoLaneChange};
 
-fn yawlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_yawlab")).args(args).output().expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = yawlab(args);
-    assert!(out.status.success(), "yawlab {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn fails(args: &[&str]) -> String {
-    let out = yawlab(args);
-    assert!(!out.status.success(), "yawlab {args:?} should fail");
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert!(!err.contains("panicked"), "yawlab {args:?} panicked: {err}");
-    err
-}
+use crate::cli_support::{fails, ok};
 
 #[test]
 fn drive_json_has_exactly_the_documented_keys_and_the_library_verdict() {

@@ -11,6 +11,10 @@
 #[cfg(feature = "gui")]
 mod support;
 
+// Shared by the command-line modules: the binary run as a user runs it.
+#[cfg(feature = "cli")]
+mod cli_support;
+
 // The fuzz targets' checks: the fuzz regressions replay them, the property tests reuse them.
 #[path = "../../fuzz/checks.rs"]
 #[allow(dead_code)]

@@ -6,35 +6,17 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::process::{Command, Output};
-
 use serde_json::Value;
 use yawlab::analysis::{DiagramOptions, constant_radius_diagram, constant_speed_diagram};
 use yawlab::model::{ModelKind, VehicleParams, kmh_to_mps, preset};
 use yawlab::sim::standard::{SineWithDwellOptions, StepSteerOptions, run_sine_with_dwell_series, run_step_steer};
 
-fn yawlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_yawlab")).args(args).output().expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = yawlab(args);
-    assert!(out.status.success(), "yawlab {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).unwrap()
-}
+use crate::cli_support::{fails, ok};
 
 fn json(args: &[&str]) -> Value {
     let text = ok(args);
     assert!(!text.contains("NaN") && !text.contains("null"), "absent figures are absent keys: {text}");
     serde_json::from_str(&text).unwrap()
-}
-
-fn fails(args: &[&str]) -> String {
-    let out = yawlab(args);
-    assert!(!out.status.success(), "yawlab {args:?} should fail");
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert!(!err.contains("panicked"), "yawlab {args:?} panicked: {err}");
-    err
 }
 
 fn f(v: &Value, key: &str) -> f64 {

@@ -10,54 +10,13 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
-use egui_kittest::{Harness, SnapshotOptions};
 use yawlab::model::{GRAVITY_MPS2, VehicleParams, kmh_to_mps};
-use yawlab::render::gpu;
-use yawlab::render::top_down::TopDownResources;
 use yawlab::sim::standard::{StandardTest, StandardTestKind};
 use yawlab::ui::{PlotTab, Settings, YawlabApp};
 
-const SIZE: [f32; 2] = [1280.0, 800.0];
-
-/// False (after saying so loudly) when the user opted out of GPU tests; a missing adapter fails.
-fn gpu_or_skip(test: &str) -> bool {
-    if std::env::var("YAWLAB_SKIP_GPU_TESTS").is_ok_and(|v| v == "1") {
-        eprintln!(
-            "\n!!!!!!!! SKIPPED GPU TEST `{test}`: YAWLAB_SKIP_GPU_TESTS=1 is set. Nothing was rendered. !!!!!!!!\n"
-        );
-        return false;
-    }
-    if let Err(e) = gpu::headless_device() {
-        panic!(
-            "{test}: {e}\n(no GPU adapter: install `{}`, or set YAWLAB_SKIP_GPU_TESTS=1 to skip GPU tests)",
-            gpu::SOFTWARE_DRIVER_PACKAGE
-        );
-    }
-    true
-}
-
-/// A kittest harness running the app's whole frame on wgpu, as `tests/suite/ui.rs` builds it.
-fn harness(app: YawlabApp) -> Harness<'static, YawlabApp> {
-    let render_state = egui_kittest::wgpu::create_render_state(
-        egui_kittest::wgpu::default_wgpu_setup(),
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    );
-    TopDownResources::register_with_eframe(&render_state);
-    Harness::builder()
-        .with_size(SIZE)
-        .with_pixels_per_point(1.0)
-        .with_options(SnapshotOptions::new().threshold(0.6).max_failed_pixels(64))
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(render_state))
-        .build_ui_state(
-            |ui, app: &mut YawlabApp| {
-                let fill = ui.visuals().panel_fill;
-                ui.painter().rect_filled(ui.max_rect(), 0.0, fill);
-                app.app_ui(ui);
-            },
-            app,
-        )
-}
+use crate::support::{gpu_or_skip, harness};
 
 /// The thesis sedan with `kind` picked in the tests tab, its figures computed.
 fn tests_tab(kind: StandardTestKind, params: VehicleParams) -> YawlabApp {

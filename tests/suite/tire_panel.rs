@@ -8,11 +8,11 @@
 // A panic in a test is a failed test, not a crashed user session.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use crate::support::gpu_or_skip;
 use egui::Color32;
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::{Harness, SnapshotOptions};
 use yawlab::model::{Model, ModelKind, TireChoice, TireKind, VehicleParams, kmh_to_mps, preset};
-use yawlab::render::gpu;
 use yawlab::sim::{InputSpec, Sample, Simulation, SteerProfile, SteerShape};
 use yawlab::tire::{RadtMagicParams, RadtMagicTire, TireModel, TirePoint};
 use yawlab::ui::tire_panel::{CurveSet, RunPoint, TireCurves, TirePanelShown, TirePanelState, TireView, tire_panel_ui};
@@ -186,23 +186,6 @@ fn the_points_of_a_fit_are_drawn_in_both_views() {
     h.get_by_label("force").click();
     h.run();
     assert_eq!(h.state().panel.view, TireView::Force);
-}
-
-/// False (after saying so loudly) when the user opted out of GPU tests; a missing adapter fails.
-fn gpu_or_skip(test: &str) -> bool {
-    if std::env::var("YAWLAB_SKIP_GPU_TESTS").is_ok_and(|v| v == "1") {
-        eprintln!(
-            "\n!!!!!!!! SKIPPED GPU TEST `{test}`: YAWLAB_SKIP_GPU_TESTS=1 is set. Nothing was rendered. !!!!!!!!\n"
-        );
-        return false;
-    }
-    if let Err(e) = gpu::headless_device() {
-        panic!(
-            "{test}: {e}\n(no GPU adapter: install `{}`, or set YAWLAB_SKIP_GPU_TESTS=1)",
-            gpu::SOFTWARE_DRIVER_PACKAGE
-        );
-    }
-    true
 }
 
 #[test]
