@@ -74,8 +74,9 @@ pub fn commands(
     if course_changed {
         commands.push(Command::SetCourse(prepared.course.clone()));
     }
-    if now.scenario.models != before.scenario.models || now.scenario.extra_runs != before.scenario.extra_runs {
-        commands.push(Command::SetRuns(now.scenario.runs()));
+    let runs = now.scenario.runs();
+    if runs != before.scenario.runs() {
+        commands.push(Command::SetRuns(runs));
     }
     if (now.time_scale - before.time_scale).abs() > f64::EPSILON {
         commands.push(Command::SetTimeScale(now.time_scale));

@@ -172,22 +172,15 @@ impl YawlabApp {
         let rect = top_down_ui(ui, &mut self.view, &params, &cars, overlay_course.as_ref(), &overlay);
         mark(ui, "view", rect);
         // Where each car's centre of gravity is drawn, for tests that look for its body colour there.
-        for car in &cars {
+        // Marked by the run's name, as the CSV spells it: `car:linear`, `car:nonlinear`, `car:nonlinear:MF 5.2`.
+        for (run, car) in self.status.runs.iter().zip(&cars) {
             if let Some(s) = car.history.latest() {
                 let p = crate::render::top_down::world_to_screen_px(&self.view.drawn_camera, rect, [s.x_m, s.y_m]);
                 if rect.contains(p) {
-                    mark(ui, format!("car:{}", run_mark_name(car)), egui::Rect::from_min_size(p, egui::Vec2::ZERO));
+                    mark(ui, format!("car:{}", run.spec.name()), egui::Rect::from_min_size(p, egui::Vec2::ZERO));
                 }
             }
         }
-    }
-}
-
-/// The name a car's position is marked by (`car:linear`, `car:nonlinear`, `car:MF 5.2`).
-fn run_mark_name(car: &CarInput<'_>) -> String {
-    match car.look.label.as_str() {
-        "linear" | "non-linear" => car.kind.name().to_owned(),
-        label => label.to_owned(),
     }
 }
 

@@ -397,10 +397,7 @@ impl YawlabApp {
         let s = &self.settings;
         // Only a vehicle every chosen model accepts goes to the core (the sliders' ranges make sure of it;
         // a file might not).
-        if s.params != self.sent.settings.params
-            || s.scenario.models != self.sent.settings.scenario.models
-            || s.scenario.extra_runs != self.sent.settings.scenario.extra_runs
-        {
+        if s.params != self.sent.settings.params || s.scenario.runs() != self.sent.settings.scenario.runs() {
             let vehicle_ok = s.scenario.runs().iter().try_for_each(|run| run.model(&s.params).map(|_| ()));
             if let Err(e) = vehicle_ok {
                 self.say(format!("vehicle not sent: {e}"), false);
