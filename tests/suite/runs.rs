@@ -86,7 +86,8 @@ fn the_tire_panel_puts_the_mf52_run_on_its_own_curve() {
         ["linear", "non-linear", "MF 5.2 245/40 R18"]
     );
     // The MF 5.2 run's share of its limit is against the MF 5.2 tire's own limit, |Dy| = |μy|·Fz with
-    // μy = (PDY1 + PDY2·dfz)·LMUY (MF 5.2, 4.E23/4.E30 at zero camber), computed here from the file's
+    // μy = (PDY1 + PDY2·dfz)·LMUY at zero camber (Pacejka, Tire and Vehicle Dynamics, 3rd ed., eqs. 4.E22
+    // and 4.E23; dfz by 4.E2a), computed here from the file's
     // coefficients; the Radt run's is against D1·μ(Fz)·Fz.
     let app = h.state();
     let params = &app.settings().params;
