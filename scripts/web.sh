@@ -20,14 +20,18 @@
 #   WEB_RUST_SRC_VERSION=             pin a rust-src package version (default: the suite's candidate);
 #                                     'auto': the newest one in the suites of the nightly's Rust x.y
 #   WEB_DEBIAN_MIRROR=                Debian mirror (default: the one in this machine's apt sources)
-#   WEB_PROFILE=web                   cargo profile of the wasm build: `web` (Cargo.toml: opt-level s but 3
+#   WEB_PROFILE=web                   cargo profile of the wasm build: `web` (Cargo.toml: opt-level z but 3
 #                                     for egui and its font rasteriser, fat LTO, one codegen unit, no debug
 #                                     info) gave 6.41 MiB after wasm-opt -Oz (2.57 gzipped) where `release`
 #                                     with -O1 gave 8.66 (3.12), the same sources one after the other;
 #                                     `release` builds several minutes faster
-#   WEB_RUSTFLAGS=                    RUSTFLAGS of the wasm build (the caller's RUSTFLAGS are not used:
+#   WEB_RUSTFLAGS=-Zlocation-detail=none
+#                                     RUSTFLAGS of the wasm build (the caller's RUSTFLAGS are not used:
 #                                     flags meant for the host, like -Ctarget-cpu=native, break wasm;
-#                                     wgpu 30 needs no --cfg=web_sys_unstable_apis)
+#                                     wgpu 30 needs no --cfg=web_sys_unstable_apis). The default leaves
+#                                     file and line out of panic messages (the page's panics then say
+#                                     what, not where; natively they say both): with the web profile's
+#                                     opt-level z, 6.10 -> 5.50 MiB after wasm-opt (README "A small page")
 #   WEB_JOBS=1                        cargo -j for the wasm build (1 on a shared dev machine;
 #                                     when CI=true the default is all cores)
 #   WEB_WASM_OPT=1                    run wasm-opt (npm binaryen) on the wasm; 0 skips it
@@ -318,7 +322,8 @@ cargo_wasm() {
   # The caller's RUSTFLAGS are dropped (a .cargo/config.toml [target.wasm32-unknown-unknown]
   # rustflags then still applies); WEB_RUSTFLAGS replaces them.
   local envs=(-u RUSTFLAGS)
-  [ -z "${WEB_RUSTFLAGS:-}" ] || envs+=("RUSTFLAGS=$WEB_RUSTFLAGS")
+  local flags="${WEB_RUSTFLAGS--Zlocation-detail=none}"
+  [ -z "$flags" ] || envs+=("RUSTFLAGS=$flags")
   # The page needs the visualiser, not the command line: no clap, rayon or anyhow in the bundle.
   (cd "$ROOT" && env "${envs[@]}" __CARGO_TESTS_ONLY_SRC_ROOT="$SRC_ROOT" cargo "+$NIGHTLY" rustc --lib --crate-type cdylib \
     --no-default-features --features gui --target "$TARGET" -Zbuild-std=std,panic_abort --profile "$PROFILE" -j "$JOBS" 2>&1) | tee "$log" >&2

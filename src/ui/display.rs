@@ -2,7 +2,8 @@
 //! together; Ctrl + / Ctrl − / Ctrl 0 change it, as does the setting) and the theme (the standard light
 //! one, or a high-contrast one with black text, stronger lines and plot lines twice as thick, for a
 //! projector). Remembered between runs through eframe's storage (a file natively, the page's local storage
-//! in the browser).
+//! in the browser), as a line of JSON: the page is built without eframe's `persistence` (RON and the serde
+//! code for egui's own memory, ~0.4 MiB of the bundle), and one format serves both.
 
 use serde::{Deserialize, Serialize};
 
@@ -90,15 +91,21 @@ impl Display {
 }
 
 impl Display {
-    /// What `storage` remembers, brought into range; `None` if it remembers nothing (or nothing readable).
+    /// What `storage` remembers, brought into range; `None` if it remembers nothing (or nothing readable,
+    /// such as the RON an earlier yawlab wrote: the look then starts at its default once).
     #[must_use]
     pub fn load(storage: &dyn eframe::Storage) -> Option<Self> {
-        eframe::get_value::<Self>(storage, STORAGE_KEY).map(Self::sanitized)
+        let text = storage.get_string(STORAGE_KEY)?;
+        serde_json::from_str::<Self>(&text).ok().map(Self::sanitized)
     }
 
     /// Remembers this look in `storage`.
     pub fn store(&self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, STORAGE_KEY, self);
+        // Two plain fields: serialising them cannot fail (a non-finite scale would be written as null,
+        // which `load` reads as nothing remembered).
+        if let Ok(text) = serde_json::to_string(self) {
+            storage.set_string(STORAGE_KEY, text);
+        }
     }
 }
 
@@ -162,11 +169,17 @@ mod tests {
         look.store(&mut storage);
         assert_eq!(Display::load(&storage), Some(look));
         // A file edited by hand: a scale past the range is clamped, one that is no number is 100 %.
-        storage.set_string_raw("(ui_scale: 40.0, theme: standard)");
+        storage.set_string_raw(r#"{"ui_scale": 40.0, "theme": "standard"}"#);
         assert_eq!(Display::load(&storage).map(|d| d.ui_scale), Some(UI_SCALE_RANGE.1));
-        storage.set_string_raw("(ui_scale: inf)");
-        assert_eq!(Display::load(&storage), Some(Display { ui_scale: 1.0, theme: Theme::Standard }));
-        storage.set_string_raw("not ron at all");
+        storage.set_string_raw(r#"{"theme": "high-contrast"}"#);
+        assert_eq!(Display::load(&storage), Some(Display { ui_scale: 1.0, theme: Theme::HighContrast }));
+        // What an earlier yawlab wrote (RON), and what no one wrote: nothing remembered.
+        storage.set_string_raw("(ui_scale: 1.5, theme: high-contrast)");
+        assert_eq!(Display::load(&storage), None);
+        storage.set_string_raw("not json at all");
+        assert_eq!(Display::load(&storage), None);
+        // A non-finite scale cannot be stored as a number: it is stored as nothing readable.
+        Display { ui_scale: f32::INFINITY, theme: Theme::Standard }.store(&mut storage);
         assert_eq!(Display::load(&storage), None);
     }
 
