@@ -7,6 +7,7 @@
 # time (the YAWLAB_STATS=1 line), and at the end prints the table and the figures the README reports.
 #
 #   scripts/soak.sh [MINUTES]          # needs xvfb, xdotool, python3; builds the release binary
+#   SOAK_WRAP="heaptrack -o target/soak/heap" scripts/soak.sh 20   # the same under a heap profiler
 #
 # Output in target/soak/: soak.tsv (one row a minute), stderr.log (the window's), summary.txt.
 set -euo pipefail
@@ -31,9 +32,20 @@ sleep 1
 
 XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 export XDG_RUNTIME_DIR
-DISPLAY="$display" YAWLAB_STATS=1 YAWLAB_PROBE_FILE="$out/probe.json" target/release/yawlab gui \
+# SOAK_WRAP (optional) is a command the window runs under, such as a heap profiler; the memory sampled is
+# then the window's own process, found by its command line.
+# shellcheck disable=SC2086
+DISPLAY="$display" YAWLAB_STATS=1 YAWLAB_PROBE_FILE="$out/probe.json" ${SOAK_WRAP:-} target/release/yawlab gui \
     2>"$out/stderr.log" &
 app=$!
+if [ -n "${SOAK_WRAP:-}" ]; then
+    for _ in $(seq 50); do
+        pid="$(pgrep -n -f '^target/release/yawlab gui' || true)"
+        [ -n "$pid" ] && break
+        sleep 0.2
+    done
+    app="${pid:?soak.sh: the window under SOAK_WRAP did not start}"
+fi
 
 DISPLAY="$display" python3 - "$minutes" "$app" "$out" <<'PY'
 import json, os, re, subprocess, sys, time

@@ -60,6 +60,7 @@ fn native_options() -> eframe::NativeOptions {
 
 /// Opens the visualiser.
 pub fn run(args: &GuiArgs) -> anyhow::Result<()> {
+    super::malloc::limit_arenas();
     let scenario = with_car(args.scenario.load()?, &args.vehicle, args.speed, None)?;
     let label = preset_label(&scenario, &args.vehicle);
     if let Some(reason) = no_display_reason() {

@@ -65,6 +65,8 @@ enum Command {
 #[cfg(feature = "gui")]
 mod gui;
 #[cfg(feature = "gui")]
+mod malloc;
+#[cfg(feature = "gui")]
 mod shot;
 
 /// Parses the command line, runs the command, reports errors.
