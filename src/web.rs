@@ -193,4 +193,17 @@ impl eframe::App for PublishingApp {
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
         self.app.clear_color(visuals)
     }
+
+    /// The display settings, to the page's local storage (this wrapper once left it out, so the page
+    /// remembered nothing; `web/test.mjs` checks it now).
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.app.save(storage);
+    }
+
+    /// eframe saves on this timer and when the canvas loses focus only (eframe 0.37 listens for
+    /// "onbeforeunload", an event name that never fires), so at its 30 s a setting changed just before
+    /// the tab closes would be lost: the page saves every second, a few dozen bytes to local storage.
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(1)
+    }
 }

@@ -507,6 +507,40 @@ async function exerciseApp({ page, canvas, mode, spec, check, result }) {
         && s.scenario_toml.includes('kind = "iso3888-2"'),
       `${s.scenario} at ${s.speed_kmh} km/h, ${s.preset}; ${JSON.stringify(s.file?.text)}`);
   });
+
+  // The display settings live in local storage (eframe's key = yawlab's STORAGE_KEY), as JSON since the
+  // page is built without eframe's persistence: one written there is applied on load, and the page writes
+  // its own back within a second or two.
+  await step("display settings remembered", async () => {
+    const key = "yawlab_display";
+    // Written with spaces, as a person might: what the page writes back (serde_json) has none, so the
+    // check below can tell the page's own write from this one left alone.
+    const ours = '{ "ui_scale": 1.25, "theme": "high-contrast" }';
+    // Written before the page's scripts run on the next load (the running page saves its own every
+    // second and would overwrite a value set now), once: sessionStorage outlives the reload.
+    await page.addInitScript(([k, v]) => {
+      try {
+        if (!sessionStorage.getItem("yawlab-test-display")) {
+          localStorage.setItem(k, v);
+          sessionStorage.setItem("yawlab-test-display", "written");
+        }
+      } catch { /* pages without storage (chrome://gpu) */ }
+    }, [key, ours]);
+    await page.reload({ waitUntil: "load", timeout: opts.timeoutMs });
+    const p = await waitForProbe(page, "the remembered scale", (q) => Math.abs(q.state.pixels_per_point - 1.25) < 1e-3, 60_000);
+    check("a UI scale in local storage is applied on load", Math.abs(p.state.pixels_per_point - 1.25) < 1e-3,
+      `pixels per point ${p.state.pixels_per_point}`);
+    // The page saves every second (src/ui/app/mod.rs, auto_save_interval): wait up to 10 s for its write.
+    let stored = ours;
+    for (let i = 0; i < 100 && stored === ours; i++) {
+      await sleep(100);
+      stored = await page.evaluate((k) => localStorage.getItem(k), key);
+    }
+    let parsed = null;
+    try { parsed = JSON.parse(stored); } catch { parsed = null; }
+    check("the page writes the display settings back as JSON",
+      stored !== ours && parsed?.ui_scale === 1.25 && parsed?.theme === "high-contrast", JSON.stringify(stored));
+  });
 }
 
 // ---------------------------------------------------------------- one mode
