@@ -168,7 +168,7 @@ mod tests {
         let look = Display { ui_scale: 1.5, theme: Theme::HighContrast };
         look.store(&mut storage);
         assert_eq!(Display::load(&storage), Some(look));
-        // A file edited by hand: a scale past the range is clamped, one that is no number is 100 %.
+        // A file edited by hand: a scale past the range is clamped, one left out is 100 %.
         storage.set_string_raw(r#"{"ui_scale": 40.0, "theme": "standard"}"#);
         assert_eq!(Display::load(&storage).map(|d| d.ui_scale), Some(UI_SCALE_RANGE.1));
         storage.set_string_raw(r#"{"theme": "high-contrast"}"#);
