@@ -109,10 +109,12 @@ def drag_speed(fraction):
         time.sleep(0.03)
     xdo("mouseup", 1)
 
-def rss_mib():
+def rss_mib(field="VmRSS"):
+    """Resident memory in MiB: VmRSS in all, RssAnon (heap and anonymous maps), RssFile (mapped files,
+    such as the rasteriser's LLVM code pages)."""
     with open(f"/proc/{pid}/status") as f:
         for line in f:
-            if line.startswith("VmRSS:"):
+            if line.startswith(field + ":"):
                 return int(line.split()[1]) / 1024
     return float("nan")
 
@@ -126,7 +128,7 @@ probe()  # the window is up
 time.sleep(2)
 fractions = [0.25, 0.35, 0.15, 0.45, 0.30, 0.20]
 rows, offset, start = [], 0, time.time()
-print("minute\tmanoeuvre\tpreset\tspeed_kmh\trss_mib\tfps\tsim_wall\tsim_wall_span_s", flush=True)
+print("minute\tmanoeuvre\tpreset\tspeed_kmh\trss_mib\tfps\tsim_wall\tsim_wall_span_s\trss_anon_mib\trss_file_mib", flush=True)
 for m in range(minutes):
     minute_start = start + 60 * m
     manoeuvre = pick("manoeuvre", "manoeuvre" if m % 3 else "scenario", m // 2)
@@ -143,7 +145,8 @@ for m in range(minutes):
             since = since_re.search(s.group(4))
             if since:
                 ratio, span = float(since.group(1)), float(since.group(2))
-    row = (m + 1, manoeuvre, preset, speed, rss_mib(), sum(fps) / max(len(fps), 1), ratio, span)
+    row = (m + 1, manoeuvre, preset, speed, rss_mib(), sum(fps) / max(len(fps), 1), ratio, span,
+           rss_mib("RssAnon"), rss_mib("RssFile"))
     rows.append(row)
     print("\t".join(f"{v:.4f}" if isinstance(v, float) else str(v) for v in row), flush=True)
 
@@ -157,6 +160,7 @@ summary = [
     f"minutes: {minutes}",
     f"RSS at 1 min: {rows[0][4]:.1f} MiB; at {minutes} min: {rows[-1][4]:.1f} MiB "
     f"({100 * (rows[-1][4] / rows[0][4] - 1):+.2f} %); max {max(r[4] for r in rows):.1f} MiB",
+    f"  of which anonymous: {rows[0][8]:.1f} -> {rows[-1][8]:.1f} MiB; mapped files: {rows[0][9]:.1f} -> {rows[-1][9]:.1f} MiB",
     f"frame rate: mean of the minutes {sum(r[5] for r in rows) / len(rows):.1f} fps, least {min(r[5] for r in rows):.1f}",
     f"sim/wall: {weighted:.5f} weighted over {sum(s for _, s in spans):.0f} s of runs "
     f"({100 * (weighted - 1):+.3f} %), worst minute {100 * worst:.3f} %",
@@ -164,7 +168,7 @@ summary = [
 ] + [f"  {e}" for e in errors[:20]]
 print("\n".join(summary))
 with open(os.path.join(out, "soak.tsv"), "w") as f:
-    f.write("minute\tmanoeuvre\tpreset\tspeed_kmh\trss_mib\tfps\tsim_wall\tsim_wall_span_s\n")
+    f.write("minute\tmanoeuvre\tpreset\tspeed_kmh\trss_mib\tfps\tsim_wall\tsim_wall_span_s\trss_anon_mib\trss_file_mib\n")
     for r in rows:
         f.write("\t".join(str(v) for v in r) + "\n")
 with open(os.path.join(out, "summary.txt"), "w") as f:
