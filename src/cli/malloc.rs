@@ -5,7 +5,9 @@
 //! the only renderer on a machine without a GPU) allocates and frees a few MiB per frame on its own
 //! threads, so freed memory piled up in several arenas and the resident size crept while the live heap
 //! stayed flat: measured by `scripts/soak.sh` under heaptrack (live heap 32–45 MiB each minute, no trend,
-//! while the resident size grew 172 → 180 MiB in 20 min), and gone with two arenas (README "The soak").
+//! while the resident size grew 172 → 180 MiB in 20 min). With two arenas the creep is smaller, not gone:
+//! +0.75 % in 20 min on GL, +4.8 % over an hour on lavapipe where the earlier hour gave +6.8 % (README
+//! "The soak", which also names what is left).
 //! So the window asks glibc for at most [`ARENAS`] arenas before any thread starts — what the
 //! `MALLOC_ARENA_MAX` environment variable does; a user who sets that variable (or `GLIBC_TUNABLES`)
 //! keeps their own choice. The command-line commands are left alone (`sweep` allocates on every core).
